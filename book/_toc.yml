@@ -5,13 +5,14 @@ parts:
     chapters:
       - file: exposure
       - file: ocp
-      - file: risk
       - file: milp
+      - file: risk
       - file: probabilistic
       - file: graph
       - file: study
   - caption: Beyond the thesis
     chapters:
+      - file: beyond
       - file: coop
   - caption: Derivations and errata
     chapters:
