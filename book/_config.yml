@@ -37,6 +37,7 @@ sphinx:
   local_extensions:
     uavtraj_book: _ext
   config:
+    templates_path: [_templates]
     html_context:
       default_mode: light
     bibtex_reference_style: author_year

@@ -55,6 +55,8 @@ def test_quick_build_has_every_page_and_figure():
         assert page.exists(), page
         text = page.read_text()
         assert "Traceback" not in text, f"{page} shows a traceback"
+        # warnings and progress bars a cell printed to stderr would show up as a grey box
+        assert 'class="output stderr' not in text, f"{page} shows a cell's stderr output"
     risk = (html / "risk.html").read_text()
     assert risk.count("<img") >= 4
     status = (html / "status.html").read_text()

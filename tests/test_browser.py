@@ -92,3 +92,19 @@ def test_page_renders_cleanly(server, browser, page_name):
         SHOTS.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(SHOTS / f"{page_name}.png"), full_page=False)
     page.close()
+
+
+def test_sidebar_toggle_opens_the_navigation_on_a_narrow_screen(server, browser):
+    """On a phone-sized viewport the table of contents is hidden and the article header's
+    toggle must open it (two ``.primary-toggle`` buttons on a page break this: the theme
+    binds the first one only)."""
+    page = browser.new_page(viewport={"width": 700, "height": 900})
+    page.goto(f"{server}/status.html", wait_until="networkidle")
+    assert page.evaluate("document.querySelectorAll('.primary-toggle').length") == 1
+    modal = "document.querySelector('#pst-primary-sidebar-modal')"
+    assert not page.evaluate(f"{modal}.open"), "navigation should start hidden"
+    page.locator(".primary-toggle").click()
+    page.wait_for_function(f"{modal}.open", timeout=5_000)
+    width, links = page.evaluate(f"[{modal}.getBoundingClientRect().width, {modal}.querySelectorAll('a').length]")
+    assert width > 100 and links >= 10, f"navigation opened empty: width {width}, {links} links"
+    page.close()

@@ -619,7 +619,7 @@ class _Simulation:
         self.need_round = True
         bar = None
         if progress:
-            from tqdm.auto import tqdm
+            from tqdm import tqdm
 
             bar = tqdm(total=n_max, desc="coop mission", unit="step", leave=False)
         t = 0.0

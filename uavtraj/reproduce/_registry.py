@@ -515,8 +515,12 @@ def _rows_html(rows: list[dict[str, Any]]) -> str:
             return f"{v:.6g}"
         return html.escape(str(v)) if v is not None else "&mdash;"
 
+    def td(v: Any) -> str:
+        num = isinstance(v, (int, float)) and not isinstance(v, bool)
+        return f'<td class="num">{fmt(v)}</td>' if num else f"<td>{fmt(v)}</td>"
+
     head = "".join(f"<th>{html.escape(c)}</th>" for c in ordered)
-    body = "".join("<tr>" + "".join(f"<td>{fmt(r.get(c))}</td>" for c in ordered) + "</tr>" for r in rows)
+    body = "".join("<tr>" + "".join(td(r.get(c)) for c in ordered) + "</tr>" for r in rows)
     return f'<table class="uavtraj-rows"><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
 
 

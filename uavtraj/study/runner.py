@@ -210,7 +210,7 @@ def load_records(out: str | Path) -> list[dict[str, Any]]:
 
 
 def _progress(total: int, initial: int, quiet: bool):
-    from tqdm.auto import tqdm
+    from tqdm import tqdm
 
     disable = quiet or os.environ.get("UAVTRAJ_QUIET") == "1" or not os.isatty(2)
     return tqdm(total=total, initial=initial, unit="run", desc="study", disable=disable, smoothing=0.1)
