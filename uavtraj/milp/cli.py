@@ -36,7 +36,8 @@ def _cmd_rhc(args: argparse.Namespace) -> int:
     out = _out_path(args.output)
     sc = load_scenario(args.scenario)
     kw = {k: v for k, v in (("horizon", args.horizon), ("dt", args.dt), ("boundaries", args.boundaries),
-                            ("time_limit", args.time_limit), ("max_time", args.max_time)) if v is not None}
+                            ("time_limit", args.time_limit), ("max_time", args.max_time),
+                            ("cost_to_go", args.cost_to_go)) if v is not None}
     preset = {"table-4.1": RhcConfig.table_4_1, "table-4.2": RhcConfig.table_4_2}[args.preset]
     cfg = preset(**kw)
     vehicles = None if args.vehicle is None else [args.vehicle]
@@ -86,6 +87,8 @@ def add_parser(sub, parser_class, pos_int, pos_float) -> None:
     r.add_argument("--boundaries", choices=["fixed", "dynamic", "none"], default=None)
     r.add_argument("--time-limit", type=pos_float, default=None, help="per-step solver limit [s]")
     r.add_argument("--max-time", type=pos_float, default=None, help="simulated time limit [s]")
+    r.add_argument("--cost-to-go", choices=["none", "visibility"], default=None,
+                   help="terminal cost: 1-norm to the goal (none, the thesis) or to the visibility-graph aim point")
     r.add_argument("--vehicle", type=int, default=None, help="plan only this vehicle (index)")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
     r.set_defaults(func=_cmd_rhc)

@@ -62,6 +62,7 @@ __all__ = ["RhcConfig", "StepRecord", "RhcResult", "RecedingHorizonPlanner", "pl
 STEP_STATUSES = ("optimal", "time_limit", "rescue")
 
 _BOUNDARIES = ("fixed", "dynamic", "none")
+_COST_TO_GO = ("none", "visibility")
 _COLLISION = ("soft", "hard", "off")
 
 
@@ -123,11 +124,26 @@ class RhcConfig:
     stall_time : float or None
         Stop a vehicle (as not arrived) whose distance to the goal has not improved for
         this long [s] — loitering at a wall or around the goal; None: fly until
-        ``max_time``.
+        ``max_time``.  With a cost-to-go the distance is the graph length (going round a
+        wall is progress), measured afresh whenever a threat becomes known.
     arrive_radius : float or None
         A vehicle has arrived within this distance of its goal [km]; default the larger of
         ``v_max dt`` (one step) and ``v_min^2 / a_max`` (the tightest turn at minimum speed:
         a 5 s horizon cannot plan the turn back after a near miss).
+    cost_to_go : {"none", "visibility"}
+        Target of the 1-norm cost (4.8.29).  ``"none"`` (the thesis): the goal.
+        ``"visibility"`` (beyond the thesis; Bellingham, Richards & How 2002): at every
+        step, the *aim point* of :func:`uavtraj.milp.costtogo.aim_points` — the first
+        corner on the shortest path to the goal in the visibility graph of the known
+        threats' boxes (half-width ``box_scale R``, or ``dynamic_scale R`` with dynamic
+        boundaries), skipping corners within ``v_max N dt`` of the vehicle.  The remaining
+        graph length from the aim point is a constant of the step's MILP, so the plan
+        minimises the 1-norm to the aim point plus the cost-to-go.  With dynamic
+        boundaries the line of sight (and the distance ``d`` of the rewards) is taken to
+        the aim point along the graph path.
+    ctg_margin : float
+        Inflation of the boxes for the cost-to-go graph [km], so the aim corners lie
+        outside the MILP's boxes (0.5 km: under two steps at ``v_max``).
     """
 
     horizon: int = 10
@@ -158,6 +174,8 @@ class RhcConfig:
     max_time: float | None = None
     arrive_radius: float | None = None
     stall_time: float | None = None
+    cost_to_go: str = "none"
+    ctg_margin: float = 0.5
 
     def __post_init__(self) -> None:
         if not isinstance(self.horizon, (int, np.integer)) or self.horizon < 1:
@@ -168,6 +186,10 @@ class RhcConfig:
         _positive(self.dynamic_scale, "dynamic_scale", "")
         if self.boundaries not in _BOUNDARIES:
             raise ScenarioError(f"must be one of {_BOUNDARIES}, got {self.boundaries!r}", "boundaries")
+        if self.cost_to_go not in _COST_TO_GO:
+            raise ScenarioError(f"must be one of {_COST_TO_GO}, got {self.cost_to_go!r}", "cost_to_go")
+        if not (isinstance(self.ctg_margin, (int, float)) and np.isfinite(self.ctg_margin) and self.ctg_margin >= 0):
+            raise ScenarioError(f"must be a distance >= 0 [km], got {self.ctg_margin!r}", "ctg_margin")
         if self.collision not in _COLLISION:
             raise ScenarioError(f"must be one of {_COLLISION}, got {self.collision!r}", "collision")
         if self.n_speed < 3 or self.n_accel < 3:
@@ -292,6 +314,9 @@ class RhcResult:
         Total wall-clock time of the run [s].
     stalled : ndarray of bool (NV,)
         Vehicles stopped by ``stall_time``.
+    aims : ndarray (NV, T, 2) or None
+        Aim point of each step's cost [km] (the goal unless ``cost_to_go`` is set; nan
+        once a vehicle stopped).
     """
 
     t: np.ndarray
@@ -306,6 +331,7 @@ class RhcResult:
     config: RhcConfig
     wall_time: float = 0.0
     stalled: np.ndarray | None = None
+    aims: np.ndarray | None = None
 
     @property
     def reached(self) -> np.ndarray:
@@ -477,7 +503,6 @@ class RecedingHorizonPlanner:
         self.active = np.ones(len(vs), dtype=bool)
         self.arrival_time = np.full(len(vs), np.nan)
         self.stalled = np.zeros(len(vs), dtype=bool)
-        self._best_gap = np.hypot(*(self.state[:, :2] - self.goal).T)
         self._best_t = np.zeros(len(vs))
         self.plan_inputs: np.ndarray | None = None      # (NV, N, 2) remaining planned inputs
         self.plan_states: np.ndarray | None = None      # (NV, N+1, 4)
@@ -488,6 +513,9 @@ class RecedingHorizonPlanner:
         self._hist_u: list[np.ndarray] = []
         self._hist_active = [self.active.copy()]
         self._hist_known = [self.known.copy()]
+        self._hist_aim: list[np.ndarray] = []
+        self._ctg_cache: dict = {}
+        self._best_gap = self._progress_gap()
 
     @property
     def done(self) -> bool:
@@ -530,10 +558,50 @@ class RecedingHorizonPlanner:
         return centres, ranges, on
 
     # -- one step ---------------------------------------------------------------------
-    def _problem(self, act: np.ndarray, others: np.ndarray | None) -> TrajectoryProblem:
+    def aim(self, act: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Aim points [m] (NVa, 2) and the graph length from them to the goal [m] (NVa,).
+
+        The goal and 0 unless ``config.cost_to_go == "visibility"`` (see :class:`RhcConfig`).
+        """
+        act = self.active if act is None else act
+        if self.config.cost_to_go == "none":
+            return self.goal[act].copy(), np.zeros(int(np.count_nonzero(act)))
+        a = self._aim_points(act)
+        return 1000.0 * a.aim, 1000.0 * a.remaining
+
+    def _progress_gap(self) -> np.ndarray:
+        """Distance to the goal that must shrink for progress [m] (NV,): straight, or along the graph."""
+        gap = np.hypot(*(self.state[:, :2] - self.goal).T)
+        if self.config.cost_to_go == "none":
+            return gap
+        every = np.ones(len(gap), dtype=bool)
+        ctg = 1000.0 * self._aim_points(every).cost_to_go
+        return np.where(np.isfinite(ctg), ctg, gap)
+
+    def _aim_points(self, act: np.ndarray):
+        from .costtogo import aim_points
+
+        goal = self.goal[act]
+        cfg = self.config
+
+        live = [t for t, k in zip(self.scenario.threats, self.known) if k and t.is_active(self.t)]
+        scale = cfg.dynamic_scale if cfg.boundaries == "dynamic" else cfg.box_scale
+        if cfg.boundaries == "none" or not live:
+            rects = np.zeros((0, 4))
+        else:
+            c = np.array([t.position_at(self.t)[:2] for t in live])
+            h = np.array([t.range_at(self.t) for t in live]) * scale
+            rects = np.column_stack([c[:, 0] - h, c[:, 0] + h, c[:, 1] - h, c[:, 1] + h])
+        reach = float(np.max(self.v_max[act])) * cfg.horizon * cfg.dt / 1000.0
+        return aim_points(self.state[act, :2] / 1000.0, goal / 1000.0, rects, reach=reach, margin=cfg.ctg_margin,
+                          area=self.scenario.area, cache=self._ctg_cache)
+
+    def _problem(self, act: np.ndarray, others: np.ndarray | None, target: np.ndarray,
+                 rest: np.ndarray) -> TrajectoryProblem:
+        """The step's MILP; ``target`` (NVa, 2) [m] is the 1-norm's aim, ``rest`` [m] the graph length after it."""
         cfg = self.config
         s0 = self.state[act]
-        sf = np.column_stack([self.goal[act], np.zeros((act.sum(), 2))])
+        sf = np.column_stack([target, np.zeros((act.sum(), 2))])
         vmin = self.v_min[act] if cfg.min_speed and np.any(self.v_min[act] > 0) else None
         pb = TrajectoryProblem(s0, sf, cfg.horizon, cfg.dt, self.v_max[act], self.a_max[act], v_min=vmin,
                                n_speed=cfg.n_speed, n_accel=cfg.n_accel, q=cfg.q, r=cfg.r, p=cfg.p)
@@ -547,8 +615,8 @@ class RecedingHorizonPlanner:
             keep = on[d.key[:, 1] - 1, d.key[:, 2]]
             pb.add(d.take(keep))
         elif centres.shape[1] and cfg.boundaries == "dynamic":
-            diff = self.goal[act] - s0[:, :2]
-            dist = np.maximum(np.hypot(diff[:, 0], diff[:, 1]), 1e-6)
+            diff = target - s0[:, :2]
+            dist = np.maximum(np.hypot(diff[:, 0], diff[:, 1]) + rest, 1e-6)
             los = diff / dist[:, None]
             d = C.dynamic_boxes(lay, centres, ranges * cfg.dynamic_scale, los, cfg.alpha * dist, cfg.beta * dist)
             keep = on[d.key[:, 1] - 1, d.key[:, 2]]
@@ -586,7 +654,11 @@ class RecedingHorizonPlanner:
         t0 = time.perf_counter()
         act = self.active.copy()
         N = cfg.horizon
-        pb = self._problem(act, others)
+        target, rest = self.aim(act)
+        aim_all = np.full((self.state.shape[0], 2), np.nan)
+        aim_all[act] = target / 1000.0
+        self._hist_aim.append(aim_all)
+        pb = self._problem(act, others, target, rest)
         guess = self._guess(act) if cfg.warm_start else None
         start = pb.evaluate(guess) if guess is not None else None
         opts = SolverOptions(time_limit=cfg.time_limit, mip_rel_gap=cfg.mip_rel_gap,
@@ -612,14 +684,19 @@ class RecedingHorizonPlanner:
         arrived = act & (gap <= self.arrive)
         self.arrival_time[arrived] = self.t
         self.active &= ~arrived
-        better = gap < self._best_gap - 1.0
-        self._best_gap = np.where(better, gap, self._best_gap)
+        prog = self._progress_gap() if cfg.stall_time is not None else gap
+        better = prog < self._best_gap - 1.0
+        self._best_gap = np.where(better, prog, self._best_gap)
         self._best_t = np.where(better, self.t, self._best_t)
         if cfg.stall_time is not None:
             stuck = self.active & (self.t - self._best_t >= cfg.stall_time)
             self.stalled |= stuck
             self.active &= ~stuck
+        known_before = self.known.copy()
         self._update_known()
+        if cfg.cost_to_go != "none" and cfg.stall_time is not None and np.any(self.known != known_before):
+            self._best_gap = self._progress_gap()         # a new threat lengthens the way: start afresh
+            self._best_t[:] = self.t
         rec = StepRecord(self.t - cfg.dt, status, sol.status, time.perf_counter() - t0, sol.solver_time, sol.rounds,
                          sol.n_binary, sol.nodes, sol.objective if sol.feasible else float("nan"),
                          self._penetration(new[act]))
@@ -682,7 +759,8 @@ class RecedingHorizonPlanner:
                          inputs=U, active=np.stack(self._hist_active, axis=1), arrival_time=self.arrival_time.copy(),
                          steps=list(self.steps), vehicles=list(self.vehicle_index),
                          known=np.stack(self._hist_known, axis=0), config=self.config, wall_time=wall_time,
-                         stalled=self.stalled.copy())
+                         stalled=self.stalled.copy(),
+                         aims=np.stack(self._hist_aim, axis=1) if self._hist_aim else np.zeros((S.shape[0], 0, 2)))
 
 
 def plan_receding(scenario: Scenario, config: RhcConfig = RhcConfig(), *, vehicles: Sequence[int] | None = None,

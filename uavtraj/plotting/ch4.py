@@ -13,8 +13,8 @@ import numpy as np
 
 from ._common import fig_ax
 
-__all__ = ["fig_4_1", "fig_4_2", "fig_4_3", "fig_4_4", "fig_4_5", "fig_4_6", "fig_4_7", "fig_4_9", "fig_4_10",
-           "fig_4_11", "fig_4_12", "fig_4_13", "fig_4_14", "fig_4_15", "fig_4_16", "fig_4_18", "fig_4_19", "fig_4_20",
+__all__ = ["fig_4_1", "fig_4_2", "fig_4_3", "fig_4_4", "fig_4_5", "fig_4_6", "fig_4_7", "fig_4_9",
+           "fig_4_9_cost_to_go", "fig_4_10", "fig_4_11", "fig_4_12", "fig_4_13", "fig_4_14", "fig_4_15", "fig_4_16", "fig_4_18", "fig_4_19", "fig_4_20",
            "fig_4_21", "fig_4_distances"]
 
 _COLORS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple")
@@ -134,7 +134,7 @@ def fig_4_7(result: Any = None, ax: Any = None):
     return _profile_figure(_result(result, "ex-4.9"), "three", ax, "accel")
 
 
-def _rhc_map(r: Any, ax: Any, *, boxes_scale: float | None, title: str):
+def _rhc_map(r: Any, ax: Any, *, boxes_scale: float | None, title: str, prefix: str = ""):
     fig, ax = fig_ax(ax, figsize=(6.2, 5.6))
     d = r.data
     c, R = np.asarray(d["centres"]), np.asarray(d["ranges"])
@@ -144,7 +144,7 @@ def _rhc_map(r: Any, ax: Any, *, boxes_scale: float | None, title: str):
             h = s * R
             _boxes(ax, np.column_stack([c[:, 0] - h, c[:, 0] + h, c[:, 1] - h, c[:, 1] + h]), fill=False,
                    edgecolor="0.4", ls=ls)
-    P, act = np.asarray(d["positions"]), np.asarray(d["active"])
+    P, act = np.asarray(d[prefix + "positions"]), np.asarray(d[prefix + "active"])
     for k in range(P.shape[0]):
         n = int(np.count_nonzero(act[k])) + 1
         ax.plot(P[k, :n, 0], P[k, :n, 1], lw=1.0, color=_COLORS[k % 5], label=f"UAV{k + 1}")
@@ -164,6 +164,15 @@ def fig_4_9(result: Any = None, ax: Any = None):
     """Fig. 4.9: Example 2, three UAVs by receding horizon, soft boxes enlarged by 10 %."""
     r = _result(result, "ex-4.11")
     return _rhc_map(r, ax, boxes_scale=float(r.data["box_scale"]), title="Example 2: receding horizon, soft boxes")
+
+
+def fig_4_9_cost_to_go(result: Any = None, ax: Any = None):
+    """Example 2 as fig. 4.9, with the visibility-graph cost-to-go (beyond the thesis)."""
+    r = _result(result, "ex-4.11")
+    if "ctg_positions" not in r.data:
+        return _missing(ax, "ctg_positions", (6.2, 5.6))
+    return _rhc_map(r, ax, boxes_scale=float(r.data["box_scale"]), prefix="ctg_",
+                    title="Example 2: receding horizon with a visibility-graph cost-to-go")
 
 
 def _two_panels(ax: Any, figsize: tuple[float, float]):

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 import time
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -207,6 +208,39 @@ def _rhc_data(res: RhcResult, prefix: str = "") -> dict[str, Any]:
     }
 
 
+def _ex2_rows(sc: Any, res: RhcResult, variant: str, suffix: str) -> list[dict[str, Any]]:
+    """Per-UAV rows and the summary row of an Example 2 run; ``vehicle`` gets ``suffix``."""
+    rows: list[dict[str, Any]] = []
+    for k, v in enumerate(sc.vehicles):
+        ft, ct = EX2_THESIS[v.name]
+        rows.append({"vehicle": v.name + suffix, "variant": variant, "reached": bool(res.reached[k]),
+                     "flight_time": float(res.flight_time[k]), "flight_time_thesis": ft,
+                     "compute_time": _compute_until(res, k), "compute_time_thesis": ct,
+                     "path_length_km": float(res.path_length()[k])})
+    st = res.solve_times
+    D = _pair_distances(res)
+    total = float(st.sum())
+    flight = float(np.nanmax(res.flight_time))
+    rows.append({"vehicle": "all" + suffix, "variant": variant, "steps": len(res.steps),
+                 "step_time_p50": float(np.median(st)), "step_time_p95": float(np.percentile(st, 95)),
+                 "step_time_max": float(st.max()), "step_time_max_thesis": EX2_MAX_STEP_THESIS,
+                 "compute_time": total, "compute_time_thesis": 27844.0,
+                 "flight_time": flight, "flight_time_thesis": 1286.0, "compute_per_flight_second": total / flight,
+                 "compute_per_flight_second_thesis": 27844.0 / 1286.0,
+                 "rescue_steps": res.counts()["rescue"], "time_limit_steps": res.counts()["time_limit"],
+                 "min_pair_distance_km": float(np.nanmin(D)), "min_pair_distance_flying_km": _min_flying(res),
+                 "max_penetration_km": max(s.violation for s in res.steps)})
+    return rows
+
+
+def _min_flying(res: RhcResult) -> float | None:
+    """Smallest distance [km] between two UAVs while both fly (an arrived UAV waits at its goal)."""
+    P, A = res.positions, res.active
+    d = [np.hypot(*(P[i] - P[j]).T)[A[i] & A[j]] for i in range(P.shape[0]) for j in range(i + 1, P.shape[0])]
+    d = np.concatenate(d) if d else np.zeros(0)
+    return float(d.min()) if d.size else None
+
+
 def _compute_until(res: RhcResult, k: int) -> float:
     """Computation time [s] spent until vehicle ``k`` arrived (or the end)."""
     t_end = res.arrival_time[k] if res.reached[k] else np.inf
@@ -216,7 +250,7 @@ def _compute_until(res: RhcResult, k: int) -> float:
 @register("ex-4.11", "Example 2: receding-horizon MILP for three UAVs (4.11, figs. 4.9-4.16)", page="milp",
           figures=[plots.fig_4_9, plots.fig_4_10, plots.fig_4_11, plots.fig_4_12, plots.fig_4_13, plots.fig_4_14,
                    plots.fig_4_15,
-                   plots.fig_4_16, plots.fig_4_distances])
+                   plots.fig_4_16, plots.fig_4_distances, plots.fig_4_9_cost_to_go])
 def ex_4_11(profile: str) -> Result:
     quick = profile == "quick"
     if quick:
@@ -225,24 +259,13 @@ def ex_4_11(profile: str) -> Result:
         cfg = RhcConfig.table_4_1(max_time=1500.0, time_limit=0.5, stall_time=300.0)
     sc = example_2()
     res = plan_receding(sc, cfg)
-    rows: list[dict[str, Any]] = []
-    for k, v in enumerate(sc.vehicles):
-        ft, ct = EX2_THESIS[v.name]
-        rows.append({"vehicle": v.name, "reached": bool(res.reached[k]), "flight_time": float(res.flight_time[k]),
-                     "flight_time_thesis": ft, "compute_time": _compute_until(res, k), "compute_time_thesis": ct,
-                     "path_length_km": float(res.path_length()[k])})
-    st = res.solve_times
-    D = _pair_distances(res)
-    total = float(st.sum())
-    flight = float(np.nanmax(res.flight_time))
-    rows.append({"vehicle": "all", "steps": len(res.steps), "step_time_p50": float(np.median(st)),
-                 "step_time_p95": float(np.percentile(st, 95)), "step_time_max": float(st.max()),
-                 "step_time_max_thesis": EX2_MAX_STEP_THESIS, "compute_time": total, "compute_time_thesis": 27844.0,
-                 "flight_time": flight, "flight_time_thesis": 1286.0, "compute_per_flight_second": total / flight,
-                 "compute_per_flight_second_thesis": 27844.0 / 1286.0,
-                 "rescue_steps": res.counts()["rescue"], "time_limit_steps": res.counts()["time_limit"],
-                 "min_pair_distance_km": float(np.nanmin(D)), "max_penetration_km": max(s.violation for s in res.steps)})
+    # beyond the thesis: the same run with the visibility-graph cost-to-go, long enough to arrive
+    ctg_cfg = replace(cfg, cost_to_go="visibility", max_time=1500.0)
+    ctg = plan_receding(sc, ctg_cfg)
+    rows = _ex2_rows(sc, res, "printed cost", "") + _ex2_rows(sc, ctg, "cost-to-go", " (cost-to-go)")
     data = _rhc_data(res)
+    data.update(_rhc_data(ctg, prefix="ctg_"))
+    data["ctg_aims"] = ctg.aims
     data.update({"centres": np.array([t.position[:2] for t in sc.threats]),
                  "ranges": np.array([t.range for t in sc.threats]), "goal": np.array(sc.vehicles[0].goal[:2]),
                  "box_scale": cfg.box_scale, "v_min": 100.0, "v_max": 300.0, "a_max": 10.0,
@@ -268,6 +291,16 @@ def ex_4_11(profile: str) -> Result:
             "look-ahead never sees the way round. They loiter there at minimum speed, which is also where the MILPs are "
             "hard (600 minimum-speed binaries). What let the thesis' UAVs get round is not printed (target state s_f, "
             "tie-breaking, solver tolerances).")
+    arrived = ", ".join(f"{v.name} {ctg.flight_time[k]:.0f} s" if ctg.reached[k] else f"{v.name} not arrived"
+                        for k, v in enumerate(sc.vehicles))
+    notes.append(
+        "Beyond the thesis, rows '(cost-to-go)': the same planner with the terminal 1-norm aimed not at the goal but at "
+        "the first corner of the shortest path to the goal in the visibility graph of the enlarged boxes (inflated by "
+        f"{ctg_cfg.ctg_margin:g} km), skipping corners within v_max T of the UAV — the cost-to-go of Bellingham, "
+        "Richards & How (2002); the remaining graph length is a constant of each step's MILP. The boxes of the 25 km "
+        "radars at (100, 100), (50, 45) and (50, 155) touch corner to corner, so the west side is one wall from "
+        "y = 17.5 to 182.5 km and the graph routes UAV1 south and UAV2, UAV3 north round it. Progress for the stall "
+        f"rule is measured along the graph. Arrival: {arrived} (thesis 1,286, 1,216 and 856 s).")
     notes.append("The thesis' trajectories (fig. 4.9) are not printed as numbers; they are compared as behaviour "
                  "(who arrives, how fast the planning is), not digit by digit.")
     if quick:
