@@ -93,3 +93,9 @@ def test_cost_to_go_option_is_validated():
     with pytest.raises(ScenarioError):
         RhcConfig(cost_to_go="visibility", ctg_margin=-1.0)
     assert RhcConfig().cost_to_go == "none" and RhcConfig.table_4_1().cost_to_go == "none"
+
+
+def test_without_boxes_the_aim_is_the_goal():
+    a = aim_points([[0.0, 0.0], [5.0, 5.0]], [[10.0, 0.0], [10.0, 0.0]], np.zeros((0, 4)), reach=1.0)
+    np.testing.assert_allclose(a.aim, [[10.0, 0.0], [10.0, 0.0]])
+    np.testing.assert_allclose(a.cost_to_go, [10.0, math.hypot(5.0, 5.0)])

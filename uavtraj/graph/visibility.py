@@ -92,7 +92,7 @@ def visibility_graph(polygons: Sequence[np.ndarray], points: Sequence[Sequence[f
 
     pts = np.asarray([p[:2] for p in points], dtype=float).reshape(-1, 2)
     shp = [shapely.Polygon(p) for p in polygons]
-    inside = np.array([[bool(shapely.contains_xy(poly, *q)) for q in pts] for poly in shp]).reshape(len(shp), -1)
+    inside = np.array([[bool(shapely.contains_xy(poly, *q)) for q in pts] for poly in shp], dtype=bool).reshape(len(shp), len(pts))
     ignored = [i for i in range(len(shp)) if inside[i].any()]
     keep = [i for i in range(len(shp)) if i not in ignored]
     obst = [shp[i] for i in keep]

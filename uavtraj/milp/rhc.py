@@ -139,8 +139,9 @@ class RhcConfig:
         boundaries), skipping corners within ``v_max N dt`` of the vehicle.  The remaining
         graph length from the aim point is a constant of the step's MILP, so the plan
         minimises the 1-norm to the aim point plus the cost-to-go.  With dynamic
-        boundaries the line of sight (and the distance ``d`` of the rewards) is taken to
-        the aim point along the graph path.
+        boundaries the boxes keep their line of sight to the goal (4.12.34) and the
+        rewards their distance ``d`` to the goal: aligning them with the aim point
+        instead let Example 2's UAVs cut through the radars (24.8 km deep, 5 s steps).
     ctg_margin : float
         Inflation of the boxes for the cost-to-go graph [km], so the aim corners lie
         outside the MILP's boxes (0.5 km: under two steps at ``v_max``).
@@ -615,8 +616,8 @@ class RecedingHorizonPlanner:
             keep = on[d.key[:, 1] - 1, d.key[:, 2]]
             pb.add(d.take(keep))
         elif centres.shape[1] and cfg.boundaries == "dynamic":
-            diff = target - s0[:, :2]
-            dist = np.maximum(np.hypot(diff[:, 0], diff[:, 1]) + rest, 1e-6)
+            diff = self.goal[act] - s0[:, :2]       # 4.12.34: the line of sight to the goal, also with a cost-to-go
+            dist = np.maximum(np.hypot(diff[:, 0], diff[:, 1]), 1e-6)
             los = diff / dist[:, None]
             d = C.dynamic_boxes(lay, centres, ranges * cfg.dynamic_scale, los, cfg.alpha * dist, cfg.beta * dist)
             keep = on[d.key[:, 1] - 1, d.key[:, 2]]

@@ -14,8 +14,8 @@ import numpy as np
 from ._common import fig_ax
 
 __all__ = ["fig_4_1", "fig_4_2", "fig_4_3", "fig_4_4", "fig_4_5", "fig_4_6", "fig_4_7", "fig_4_9",
-           "fig_4_9_cost_to_go", "fig_4_10", "fig_4_11", "fig_4_12", "fig_4_13", "fig_4_14", "fig_4_15", "fig_4_16", "fig_4_18", "fig_4_19", "fig_4_20",
-           "fig_4_21", "fig_4_distances"]
+           "fig_4_9_cost_to_go", "fig_4_10", "fig_4_11", "fig_4_12", "fig_4_13", "fig_4_14", "fig_4_15", "fig_4_16",
+           "fig_4_18", "fig_4_19", "fig_4_20", "fig_4_20_cost_to_go", "fig_4_21", "fig_4_distances"]
 
 _COLORS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple")
 
@@ -350,6 +350,18 @@ def fig_4_20(result: Any = None, ax: Any = None):
     view.data = {"centres": d["centres"], "ranges": d["ranges"], "positions": d["mv_positions"],
                  "active": d["mv_active"], "goal": d["goal"]}
     return _rhc_map(view, ax, boxes_scale=None, title="dynamic boundaries, three UAVs")
+
+
+def fig_4_20_cost_to_go(result: Any = None, ax: Any = None):
+    """The three UAVs of fig. 4.20 with the visibility-graph cost-to-go (beyond the thesis)."""
+    r = _result(result, "ex-4.12")
+    d = r.data
+    if "mv_ctg_positions" not in d:
+        return _missing(ax, "mv_ctg_positions", (6.2, 5.6))
+    view = type("V", (), {})()
+    view.data = {"centres": d["centres"], "ranges": d["ranges"], "positions": d["mv_ctg_positions"],
+                 "active": d["mv_ctg_active"], "goal": d["goal"]}
+    return _rhc_map(view, ax, boxes_scale=None, title="dynamic boundaries with a visibility-graph cost-to-go")
 
 
 def fig_4_21(result: Any = None, ax: Any = None):

@@ -326,7 +326,8 @@ def _dynamic_task(task: tuple) -> dict:
 
 
 @register("ex-4.12", "Dynamic boundaries: 100 random scenarios and three UAVs (4.12, figs. 4.18-4.21)", page="milp",
-          figures=[plots.fig_4_18, plots.fig_4_19, plots.fig_4_20, plots.fig_4_21], heavy=True)
+          figures=[plots.fig_4_18, plots.fig_4_19, plots.fig_4_20, plots.fig_4_21, plots.fig_4_20_cost_to_go],
+          heavy=True)
 def ex_4_12(profile: str) -> Result:
     quick = profile == "quick"
     n, dt = (5, 5.0) if quick else (100, 1.0)
@@ -359,8 +360,20 @@ def ex_4_12(profile: str) -> Result:
     rows.append({"case": "three UAVs", "min_pair_distance_km": float(np.nanmin(D)),
                  "max_penetration_km": max(s.violation for s in mv.steps), "step_time_max": float(mv.solve_times.max()),
                  "compute_time": float(mv.solve_times.sum()), "flight_time": float(np.nanmax(mv.flight_time))})
+    # beyond the thesis: the same with the visibility-graph cost-to-go, long enough to arrive
+    ctg = plan_receding(sc, replace(mv_cfg, cost_to_go="visibility", max_time=2000.0))
+    for k, v in enumerate(sc.vehicles):
+        rows.append({"case": f"three UAVs (cost-to-go), {v.name}", "variant": "cost-to-go",
+                     "reached": bool(ctg.reached[k]), "flight_time": float(ctg.flight_time[k]),
+                     "path_length_km": float(ctg.path_length()[k])})
+    rows.append({"case": "three UAVs (cost-to-go)", "variant": "cost-to-go",
+                 "min_pair_distance_flying_km": _min_flying(ctg),
+                 "max_penetration_km": max(s.violation for s in ctg.steps), "step_time_max": float(ctg.solve_times.max()),
+                 "compute_time": float(ctg.solve_times.sum()), "flight_time": float(np.nanmax(ctg.flight_time)),
+                 "rescue_steps": ctg.counts()["rescue"], "time_limit_steps": ctg.counts()["time_limit"]})
     data: dict[str, Any] = {k: v for k, v in arr.items()}
     data.update(_rhc_data(mv, prefix="mv_"))
+    data.update(_rhc_data(ctg, prefix="mv_ctg_"))
     data.update({"centres": np.array([t.position[:2] for t in sc.threats]), "ranges": np.array([t.range for t in sc.threats]),
                  "goal": np.array(sc.vehicles[0].goal[:2]), "time_limit": EX12_TIME_LIMIT, "d_col": 1.0})
     notes = [
@@ -383,6 +396,12 @@ def ex_4_12(profile: str) -> Result:
                      "(100, 100), which lies on the 1-norm's preferred line y = 100 km to the goal; the rewards of "
                      "4.12.37 pay nothing for moving sideways while outside a box, so they do not slide round it and "
                      "are stopped after 200 s without progress. The thesis shows them arriving (fig. 4.20).")
+    arrived = ", ".join(f"{v.name} {ctg.flight_time[k]:.0f} s" if ctg.reached[k] else f"{v.name} not arrived"
+                        for k, v in enumerate(sc.vehicles))
+    notes.append("Beyond the thesis, rows '(cost-to-go)': the three UAVs with dynamic boundaries and the terminal "
+                 "1-norm aimed at the first corner of the shortest path in the visibility graph of the known SAMs' "
+                 "boxes (as in ex-4.11; the dynamic boxes keep their line of sight to the goal): " + arrived +
+                 f", deepest penetration of a radar range {max(s.violation for s in ctg.steps):.2f} km.")
     if quick:
         notes.insert(0, "Quick profile: 5 scenarios with 5 s steps and 0.2 s per step, three UAVs for 300 s only "
                         "(the full profile: 100 scenarios, 1 s steps, 1.5 s per step).")
