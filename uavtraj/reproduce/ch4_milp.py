@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 import time
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -207,6 +208,39 @@ def _rhc_data(res: RhcResult, prefix: str = "") -> dict[str, Any]:
     }
 
 
+def _ex2_rows(sc: Any, res: RhcResult, variant: str, suffix: str) -> list[dict[str, Any]]:
+    """Per-UAV rows and the summary row of an Example 2 run; ``vehicle`` gets ``suffix``."""
+    rows: list[dict[str, Any]] = []
+    for k, v in enumerate(sc.vehicles):
+        ft, ct = EX2_THESIS[v.name]
+        rows.append({"vehicle": v.name + suffix, "variant": variant, "reached": bool(res.reached[k]),
+                     "flight_time": float(res.flight_time[k]), "flight_time_thesis": ft,
+                     "compute_time": _compute_until(res, k), "compute_time_thesis": ct,
+                     "path_length_km": float(res.path_length()[k])})
+    st = res.solve_times
+    D = _pair_distances(res)
+    total = float(st.sum())
+    flight = float(np.nanmax(res.flight_time))
+    rows.append({"vehicle": "all" + suffix, "variant": variant, "steps": len(res.steps),
+                 "step_time_p50": float(np.median(st)), "step_time_p95": float(np.percentile(st, 95)),
+                 "step_time_max": float(st.max()), "step_time_max_thesis": EX2_MAX_STEP_THESIS,
+                 "compute_time": total, "compute_time_thesis": 27844.0,
+                 "flight_time": flight, "flight_time_thesis": 1286.0, "compute_per_flight_second": total / flight,
+                 "compute_per_flight_second_thesis": 27844.0 / 1286.0,
+                 "rescue_steps": res.counts()["rescue"], "time_limit_steps": res.counts()["time_limit"],
+                 "min_pair_distance_km": float(np.nanmin(D)), "min_pair_distance_flying_km": _min_flying(res),
+                 "max_penetration_km": max(s.violation for s in res.steps)})
+    return rows
+
+
+def _min_flying(res: RhcResult) -> float | None:
+    """Smallest distance [km] between two UAVs while both fly (an arrived UAV waits at its goal)."""
+    P, A = res.positions, res.active
+    d = [np.hypot(*(P[i] - P[j]).T)[A[i] & A[j]] for i in range(P.shape[0]) for j in range(i + 1, P.shape[0])]
+    d = np.concatenate(d) if d else np.zeros(0)
+    return float(d.min()) if d.size else None
+
+
 def _compute_until(res: RhcResult, k: int) -> float:
     """Computation time [s] spent until vehicle ``k`` arrived (or the end)."""
     t_end = res.arrival_time[k] if res.reached[k] else np.inf
@@ -216,7 +250,7 @@ def _compute_until(res: RhcResult, k: int) -> float:
 @register("ex-4.11", "Example 2: receding-horizon MILP for three UAVs (4.11, figs. 4.9-4.16)", page="milp",
           figures=[plots.fig_4_9, plots.fig_4_10, plots.fig_4_11, plots.fig_4_12, plots.fig_4_13, plots.fig_4_14,
                    plots.fig_4_15,
-                   plots.fig_4_16, plots.fig_4_distances])
+                   plots.fig_4_16, plots.fig_4_distances, plots.fig_4_9_cost_to_go])
 def ex_4_11(profile: str) -> Result:
     quick = profile == "quick"
     if quick:
@@ -225,24 +259,13 @@ def ex_4_11(profile: str) -> Result:
         cfg = RhcConfig.table_4_1(max_time=1500.0, time_limit=0.5, stall_time=300.0)
     sc = example_2()
     res = plan_receding(sc, cfg)
-    rows: list[dict[str, Any]] = []
-    for k, v in enumerate(sc.vehicles):
-        ft, ct = EX2_THESIS[v.name]
-        rows.append({"vehicle": v.name, "reached": bool(res.reached[k]), "flight_time": float(res.flight_time[k]),
-                     "flight_time_thesis": ft, "compute_time": _compute_until(res, k), "compute_time_thesis": ct,
-                     "path_length_km": float(res.path_length()[k])})
-    st = res.solve_times
-    D = _pair_distances(res)
-    total = float(st.sum())
-    flight = float(np.nanmax(res.flight_time))
-    rows.append({"vehicle": "all", "steps": len(res.steps), "step_time_p50": float(np.median(st)),
-                 "step_time_p95": float(np.percentile(st, 95)), "step_time_max": float(st.max()),
-                 "step_time_max_thesis": EX2_MAX_STEP_THESIS, "compute_time": total, "compute_time_thesis": 27844.0,
-                 "flight_time": flight, "flight_time_thesis": 1286.0, "compute_per_flight_second": total / flight,
-                 "compute_per_flight_second_thesis": 27844.0 / 1286.0,
-                 "rescue_steps": res.counts()["rescue"], "time_limit_steps": res.counts()["time_limit"],
-                 "min_pair_distance_km": float(np.nanmin(D)), "max_penetration_km": max(s.violation for s in res.steps)})
+    # beyond the thesis: the same run with the visibility-graph cost-to-go, long enough to arrive
+    ctg_cfg = replace(cfg, cost_to_go="visibility", max_time=1500.0)
+    ctg = plan_receding(sc, ctg_cfg)
+    rows = _ex2_rows(sc, res, "printed cost", "") + _ex2_rows(sc, ctg, "cost-to-go", " (cost-to-go)")
     data = _rhc_data(res)
+    data.update(_rhc_data(ctg, prefix="ctg_"))
+    data["ctg_aims"] = ctg.aims
     data.update({"centres": np.array([t.position[:2] for t in sc.threats]),
                  "ranges": np.array([t.range for t in sc.threats]), "goal": np.array(sc.vehicles[0].goal[:2]),
                  "box_scale": cfg.box_scale, "v_min": 100.0, "v_max": 300.0, "a_max": 10.0,
@@ -268,6 +291,16 @@ def ex_4_11(profile: str) -> Result:
             "look-ahead never sees the way round. They loiter there at minimum speed, which is also where the MILPs are "
             "hard (600 minimum-speed binaries). What let the thesis' UAVs get round is not printed (target state s_f, "
             "tie-breaking, solver tolerances).")
+    arrived = ", ".join(f"{v.name} {ctg.flight_time[k]:.0f} s" if ctg.reached[k] else f"{v.name} not arrived"
+                        for k, v in enumerate(sc.vehicles))
+    notes.append(
+        "Beyond the thesis, rows '(cost-to-go)': the same planner with the terminal 1-norm aimed not at the goal but at "
+        "the first corner of the shortest path to the goal in the visibility graph of the enlarged boxes (inflated by "
+        f"{ctg_cfg.ctg_margin:g} km), skipping corners within v_max T of the UAV — the cost-to-go of Bellingham, "
+        "Richards & How (2002); the remaining graph length is a constant of each step's MILP. The boxes of the 25 km "
+        "radars at (100, 100), (50, 45) and (50, 155) touch corner to corner, so the west side is one wall from "
+        "y = 17.5 to 182.5 km and the graph routes UAV1 south and UAV2, UAV3 north round it. Progress for the stall "
+        f"rule is measured along the graph. Arrival: {arrived} (thesis 1,286, 1,216 and 856 s).")
     notes.append("The thesis' trajectories (fig. 4.9) are not printed as numbers; they are compared as behaviour "
                  "(who arrives, how fast the planning is), not digit by digit.")
     if quick:
@@ -293,7 +326,8 @@ def _dynamic_task(task: tuple) -> dict:
 
 
 @register("ex-4.12", "Dynamic boundaries: 100 random scenarios and three UAVs (4.12, figs. 4.18-4.21)", page="milp",
-          figures=[plots.fig_4_18, plots.fig_4_19, plots.fig_4_20, plots.fig_4_21], heavy=True)
+          figures=[plots.fig_4_18, plots.fig_4_19, plots.fig_4_20, plots.fig_4_21, plots.fig_4_20_cost_to_go],
+          heavy=True)
 def ex_4_12(profile: str) -> Result:
     quick = profile == "quick"
     n, dt = (5, 5.0) if quick else (100, 1.0)
@@ -326,8 +360,20 @@ def ex_4_12(profile: str) -> Result:
     rows.append({"case": "three UAVs", "min_pair_distance_km": float(np.nanmin(D)),
                  "max_penetration_km": max(s.violation for s in mv.steps), "step_time_max": float(mv.solve_times.max()),
                  "compute_time": float(mv.solve_times.sum()), "flight_time": float(np.nanmax(mv.flight_time))})
+    # beyond the thesis: the same with the visibility-graph cost-to-go, long enough to arrive
+    ctg = plan_receding(sc, replace(mv_cfg, cost_to_go="visibility", max_time=2000.0))
+    for k, v in enumerate(sc.vehicles):
+        rows.append({"case": f"three UAVs (cost-to-go), {v.name}", "variant": "cost-to-go",
+                     "reached": bool(ctg.reached[k]), "flight_time": float(ctg.flight_time[k]),
+                     "path_length_km": float(ctg.path_length()[k])})
+    rows.append({"case": "three UAVs (cost-to-go)", "variant": "cost-to-go",
+                 "min_pair_distance_flying_km": _min_flying(ctg),
+                 "max_penetration_km": max(s.violation for s in ctg.steps), "step_time_max": float(ctg.solve_times.max()),
+                 "compute_time": float(ctg.solve_times.sum()), "flight_time": float(np.nanmax(ctg.flight_time)),
+                 "rescue_steps": ctg.counts()["rescue"], "time_limit_steps": ctg.counts()["time_limit"]})
     data: dict[str, Any] = {k: v for k, v in arr.items()}
     data.update(_rhc_data(mv, prefix="mv_"))
+    data.update(_rhc_data(ctg, prefix="mv_ctg_"))
     data.update({"centres": np.array([t.position[:2] for t in sc.threats]), "ranges": np.array([t.range for t in sc.threats]),
                  "goal": np.array(sc.vehicles[0].goal[:2]), "time_limit": EX12_TIME_LIMIT, "d_col": 1.0})
     notes = [
@@ -350,6 +396,12 @@ def ex_4_12(profile: str) -> Result:
                      "(100, 100), which lies on the 1-norm's preferred line y = 100 km to the goal; the rewards of "
                      "4.12.37 pay nothing for moving sideways while outside a box, so they do not slide round it and "
                      "are stopped after 200 s without progress. The thesis shows them arriving (fig. 4.20).")
+    arrived = ", ".join(f"{v.name} {ctg.flight_time[k]:.0f} s" if ctg.reached[k] else f"{v.name} not arrived"
+                        for k, v in enumerate(sc.vehicles))
+    notes.append("Beyond the thesis, rows '(cost-to-go)': the three UAVs with dynamic boundaries and the terminal "
+                 "1-norm aimed at the first corner of the shortest path in the visibility graph of the known SAMs' "
+                 "boxes (as in ex-4.11; the dynamic boxes keep their line of sight to the goal): " + arrived +
+                 f", deepest penetration of a radar range {max(s.violation for s in ctg.steps):.2f} km.")
     if quick:
         notes.insert(0, "Quick profile: 5 scenarios with 5 s steps and 0.2 s per step, three UAVs for 300 s only "
                         "(the full profile: 100 scenarios, 1 s steps, 1.5 s per step).")
