@@ -268,7 +268,8 @@ class _NodeLp:
     dual simplex from the basis of the node solved before it (or from a stored basis).
     """
 
-    def __init__(self, problem, fams, trivial, options: SolverOptions) -> None:
+    def __init__(self, problem, fams, trivial, options: SolverOptions, *, split: bool = True,
+                 drop_redundant: bool = True) -> None:
         import highspy
 
         base = problem.base.build()
@@ -331,6 +332,12 @@ class _NodeLp:
         self.rl = cat(base.rl, rl)
         self.ru = cat(base.ru, ru)
         self.offset = float(base.offset) + float(sum(np.sum(d.best_offset()[trivial[f]]) for f, d in enumerate(fams)))
+        self.split = None
+        if split:
+            A, c, lb, ub = self._split(problem, A, c, lb, ub)
+        if drop_redundant:
+            A = self._drop_redundant(A, lb, ub, m0)
+        n_all, m_all = A.shape[1], A.shape[0]
         from ._highs import _new_highs
 
         h = _new_highs()
@@ -348,9 +355,80 @@ class _NodeLp:
         if st == highspy.HighsStatus.kError:
             raise RuntimeError("HiGHS rejected the node LP")
         self.h, self.hs = h, highspy
+        self.n_all = n_all
         self.forced: set = set()
         self.iterations = 0
         self.lp_time = 0.0
+
+    def _split(self, problem, A, c, lb, ub):
+        r"""Write each state and input with a 1-norm slack as :math:`z = z_f + p - q`, :math:`w = p + q`.
+
+        ``p, q >= 0`` take the columns of ``z`` and ``w``; the two rows :math:`\pm(z - z_f) \le w`
+        become :math:`-2q \le 0, -2p \le 0` (dropped as redundant), so the LP loses two rows
+        per slack.  With positive weights an optimum has :math:`pq = 0` and the same cost
+        (eq. 4.8.30 as a variable split); ``p, q`` get bounds that keep :math:`z` exactly in
+        its interval.
+        """
+        if problem.w is None:
+            return A, c, lb, ub
+        lay = problem.layout
+        sc = np.concatenate([lay.s[:, 1:].ravel(), lay.u.ravel()])
+        wc = np.concatenate([problem.w.ravel(), problem.v.ravel()])
+        target = np.concatenate([np.broadcast_to(problem.s_final[:, None, :], lay.s[:, 1:].shape).ravel(),
+                                 np.zeros(lay.u.size)])
+        Ac = A.tocsc()
+        if not (np.all(np.diff(Ac.indptr)[wc] == 2) and np.all(c[sc] == 0) and np.all(c[wc] >= 0)):
+            return A, c, lb, ub
+        n = A.shape[1]
+        rows = np.concatenate([np.arange(n), sc, wc])
+        cols = np.concatenate([np.arange(n), wc, sc])
+        vals = np.concatenate([np.ones(n), -np.ones(sc.size), np.ones(wc.size)])
+        T = sp.csc_matrix((vals, (rows, cols)), shape=(n, n))     # x_old = T x_new + t0 (p in z's column, q in w's)
+        t0 = np.zeros(n)
+        t0[sc] = target
+        shift = A @ t0
+        A2 = (A @ T).tocsc()
+        c2 = T.T @ c
+        zlo, zhi = lb[sc].copy(), ub[sc].copy()
+        self.split = (sc, wc, target, T, t0, zlo, zhi)
+        lb2, ub2 = lb.copy(), ub.copy()
+        self._pair_bounds(lb2, ub2, np.arange(sc.size))
+        self.rl, self.ru = self.rl - shift, self.ru - shift
+        for f in range(len(self.rhs)):
+            row = self.row_of[f]
+            ok = row >= 0
+            r2 = np.array(self.rhs[f], dtype=float)
+            r2[ok] = r2[ok] - shift[row[ok]]
+            self.rhs[f] = r2
+        return A2, c2, lb2, ub2
+
+    def _pair_bounds(self, lb2, ub2, k) -> None:
+        sc, wc, target, _, _, zlo, zhi = self.split
+        lb2[sc[k]] = np.maximum(zlo[k] - target[k], 0.0)
+        ub2[sc[k]] = np.maximum(zhi[k] - target[k], 0.0)
+        lb2[wc[k]] = np.maximum(target[k] - zhi[k], 0.0)
+        ub2[wc[k]] = np.maximum(target[k] - zlo[k], 0.0)
+
+    def _drop_redundant(self, A, lb, ub, m0: int):
+        """Remove base rows that hold for every point within the column bounds (exact)."""
+        Ar = A.tocsr()[:m0]
+        pos, neg = Ar.maximum(0), Ar.minimum(0)
+        with np.errstate(invalid="ignore"):
+            hi = pos @ np.where(np.isfinite(ub), ub, 1e300) + neg @ np.where(np.isfinite(lb), lb, -1e300)
+            lo = pos @ np.where(np.isfinite(lb), lb, -1e300) + neg @ np.where(np.isfinite(ub), ub, 1e300)
+        red = (hi <= self.ru[:m0] + 1e-9 * np.maximum(1.0, np.abs(self.ru[:m0]))) & \
+              (lo >= self.rl[:m0] - 1e-9 * np.maximum(1.0, np.abs(self.rl[:m0])))
+        red &= np.abs(hi) < 1e299
+        red &= np.abs(lo) < 1e299
+        red |= ~np.isfinite(self.rl[:m0]) & ~np.isfinite(self.ru[:m0])
+        keep = np.concatenate([~red, np.ones(A.shape[0] - m0, bool)])
+        self.rl, self.ru = self.rl[keep], self.ru[keep]
+        nd = int(np.count_nonzero(red))
+        for f in range(len(self.row_of)):
+            r = self.row_of[f]
+            self.row_of[f] = np.where(r >= 0, r - nd, -1)
+        self.dropped = nd
+        return A.tocsr()[keep].tocsc()
 
     def _set(self, items, on: bool) -> None:
         if not items:
@@ -372,12 +450,18 @@ class _NodeLp:
 
     def set_col_upper(self, col: int, value: float) -> None:
         """Tighten the upper bound of a base column [its units]."""
-        lo, _ = self._col_bounds(col)
-        self.h.changeColsBounds(1, np.array([col], dtype=np.int32), np.array([lo]), np.array([value], dtype=float))
-
-    def _col_bounds(self, col: int) -> tuple[float, float]:
+        if self.split is not None and np.any(self.split[0] == col):
+            sc, wc = self.split[0], self.split[1]
+            k = np.flatnonzero(sc == col)
+            self.split[6][k] = np.minimum(self.split[6][k], value)
+            lb2, ub2 = np.zeros(self.n_all), np.zeros(self.n_all)
+            self._pair_bounds(lb2, ub2, k)
+            idx = np.concatenate([sc[k], wc[k]]).astype(np.int32)
+            self.h.changeColsBounds(idx.size, idx, lb2[idx], ub2[idx])
+            return
         lp = self.h.getLp()
-        return float(lp.col_lower_[col]), float(lp.col_upper_[col])
+        lo = float(lp.col_lower_[col])
+        self.h.changeColsBounds(1, np.array([col], dtype=np.int32), np.array([lo]), np.array([value], dtype=float))
 
     def solve(self, forced: tuple, time_limit: float, basis=None) -> tuple[float, np.ndarray | None]:
         """LP value (``inf``: infeasible, ``nan``: no answer) and base-column solution of a node."""
@@ -406,6 +490,8 @@ class _NodeLp:
         if ms != K.kOptimal:
             return np.nan, None
         x = np.asarray(h.getSolution().col_value, dtype=float)
+        if self.split is not None:
+            x = self.split[3] @ x + self.split[4]
         return float(info.objective_function_value), x[: self.n]
 
     def basis(self):
@@ -571,7 +657,8 @@ class _Propagator:
 
 def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, start: np.ndarray | None = None,
                       tol: float = 1e-6, plunge: int = 25, persistent: bool = True, symmetry: bool = True,
-                      propagate: bool = True, keep_basis: bool = True) -> DisjunctiveOutcome:
+                      propagate: bool = True, keep_basis: bool = True, split: bool = True,
+                      branching: str = "violation") -> DisjunctiveOutcome:
     """Exact disjunctive branch and bound for a :class:`~uavtraj.milp.problem.TrajectoryProblem`.
 
     Parameters
@@ -613,7 +700,7 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
     fams = problem.disjunctions
     lb, ub = problem.base.lb.copy(), problem.base.ub.copy()
     trivial = [d.always_satisfied(lb, ub) for d in fams]
-    lp = _NodeLp(problem, fams, trivial, options)
+    lp = _NodeLp(problem, fams, trivial, options, split=split, drop_redundant=split)
     prop = _Propagator(problem, fams, lb, ub)
     lps = 0
     pruned_early = 0
@@ -626,19 +713,35 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
         lps += 1
         return lp.solve(forced, remaining, basis)
 
-    def worst(x: np.ndarray, forced_groups: set) -> tuple[int, int, float]:
-        """(family, group, violation) of the most violated free group, or (-1, -1, 0)."""
-        best = (-1, -1, 0.0)
+    def worst(x: np.ndarray, forced_groups: set, poss=None) -> tuple[int, int, float]:
+        """(family, group, violation) of the free group to branch on, or (-1, -1, 0).
+
+        The most violated one; with ``branching="fewest"`` and the node's possible
+        alternatives ``poss``, the violated group with the fewest alternatives (ties: the
+        most violated)."""
+        best, key = (-1, -1, 0.0), (-np.inf, -np.inf)
         for f, d in enumerate(fams):
             v = np.min(d.violation(x), axis=1)
             v[trivial[f]] = -np.inf
             for (ff, g) in forced_groups:
                 if ff == f:
                     v[g] = -np.inf
-            if v.size:
+            if not v.size:
+                continue
+            bad = v > tol
+            if not bad.any():
+                continue
+            if branching == "fewest" and poss is not None:
+                cnt = poss[f].sum(axis=1).astype(float)
+                score = np.where(bad, -cnt, -np.inf)
+                top = np.flatnonzero(score == score.max())
+                g = int(top[np.argmax(v[top])])
+                k_ = (-float(cnt[g]), float(v[g]))
+            else:
                 g = int(np.argmax(v))
-                if v[g] > max(tol, best[2]):
-                    best = (f, g, float(v[g]))
+                k_ = (0.0, float(v[g]))
+            if k_ > key:
+                best, key = (f, g, float(v[g])), k_
         return best
 
     def settle(forced: tuple, plo: np.ndarray, phi: np.ndarray, new: tuple):
@@ -765,7 +868,8 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
             continue
         if prunes(obj):
             continue
-        f, g, _ = worst(x, {(ff, gg) for (ff, gg, _) in forced})
+        f, g, _ = worst(x, {(ff, gg) for (ff, gg, _) in forced},
+                        prop.possible(plo, phi) if branching == "fewest" else None)
         if f < 0:
             incumbent, inc_x = obj, x
             continue
