@@ -39,7 +39,6 @@ Examples
 from __future__ import annotations
 
 import heapq
-import os as _os
 import time
 from dataclasses import dataclass
 
@@ -344,9 +343,12 @@ class _NodeLp:
         h.setOptionValue("output_flag", False)
         h.setOptionValue("threads", int(options.threads))
         h.setOptionValue("random_seed", int(options.random_seed))
-        h.setOptionValue("presolve", _os.environ.get("PRES", "off"))
+        h.setOptionValue("presolve", "off")             # the LP is changed and re-solved, never rebuilt
         h.setOptionValue("simplex_strategy", 1)        # dual simplex: every node changes bounds only
-        h.setOptionValue("simplex_dual_edge_weight_strategy", int(_os.environ.get("DEW", "-1")))
+        # measured on Example 1 (benchmarks/bench_milp.py): Devex weights and row-switch pricing take
+        # about half the time of the defaults (dual steepest edge, row/column switch) from a warm basis
+        h.setOptionValue("simplex_dual_edge_weight_strategy", 1)
+        h.setOptionValue("simplex_price_strategy", 2)
         integ = np.zeros(n_all, dtype=np.int32)
         integ[: self.n] = base.integer
         st = h.passModel(n_all, m_all, int(A.nnz), int(highspy.MatrixFormat.kColwise), int(highspy.ObjSense.kMinimize),
@@ -473,8 +475,6 @@ class _NodeLp:
         h.setOptionValue("time_limit", float(max(time_limit, 1e-3)))
         if basis is not None:
             h.setBasis(basis)
-        if _os.environ.get("COLD"):
-            h.clearSolver()
         t = time.perf_counter()
         h.run()
         ms = h.getModelStatus()
@@ -656,7 +656,7 @@ class _Propagator:
 
 
 def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, start: np.ndarray | None = None,
-                      tol: float = 1e-6, plunge: int = 25, persistent: bool = True, symmetry: bool = True,
+                      tol: float = 1e-6, plunge: int = 0, persistent: bool = True, symmetry: bool = True,
                       propagate: bool = True, keep_basis: bool = True, split: bool = True,
                       branching: str = "violation") -> DisjunctiveOutcome:
     """Exact disjunctive branch and bound for a :class:`~uavtraj.milp.problem.TrajectoryProblem`.
@@ -672,7 +672,8 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
         Violation tolerance of a group [m or m/s].
     plunge : int
         Nodes searched depth-first (closest alternative first) for a first incumbent before
-        the search turns best-first.
+        the search turns best-first; 0 (default): best-first from the root (ties: deepest
+        first), which on Example 1 solves the fewest LPs (31 against 37 with 25).
     persistent : bool
         One LP for the whole search, changed by row bounds only (default); False: the
         first implementation, every node LP built and solved from scratch (kept for the
@@ -688,6 +689,12 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
     keep_basis : bool
         Start each node's dual simplex from its parent's optimal basis (else from the basis
         of the node solved just before).
+    split : bool
+        Node LP with the 1-norm slacks as a variable split and the rows implied by the
+        column bounds dropped (:meth:`_NodeLp._split`); about 40 % fewer rows.
+    branching : {"violation", "fewest"}
+        Branch on the most violated group, or on the violated group with the fewest
+        possible alternatives (more nodes on Example 1).
 
     Returns
     -------
@@ -857,9 +864,6 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
             continue
         obj, x = node_lp(forced, basis if keep_basis else None)
         nodes += 1
-        if _os.environ.get("TRACE"):
-            print(f"node {nodes} depth {depth} bound {bound:.1f} obj {obj:.1f} inc {incumbent:.1f} n {len(forced)} "
-                  f"t {time.perf_counter() - t0:.2f}")
         if x is None:
             if np.isnan(obj):
                 status = "time_limit"
