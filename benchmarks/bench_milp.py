@@ -3,14 +3,17 @@
 Example 1 (4.9), one box at N = 130 (thesis 72.5 s, goal < 1 s) and three boxes at
 N = 155 (thesis 652 s, goal < 10 s), solved in the same run by
 
-* the disjunctive branch and bound with HiGHS LPs (the library's default),
+* the disjunctive branch and bound with HiGHS LPs (the library's default): one persistent
+  node LP (1-norm variable split, redundant rows dropped, parent basis, Devex pricing),
+  node bound propagation and the mirror-symmetry bound,
+* the first version of that branch and bound (every node LP rebuilt and solved from scratch),
 * HiGHS' MILP solver on the big-M model with per-row constants and reachable-state bounds,
 * HiGHS' MILP solver on the thesis' formulation: free states, one constant Omega = 8e5,
 
 and Example 2 (4.11) by receding horizon: per-step solve time p50/p95/max and total
 computation against simulated flight time (thesis 27,844 s for 1,286 s).
 
-    python benchmarks/bench_milp.py [--limit S] [--ex2-time S] [--skip-three]
+    python benchmarks/bench_milp.py [--limit S] [--ex2-time S] [--skip-three] [--skip-highs] [--skip-ex2]
 
 The machine is shared: the load average is printed with the numbers.
 """
@@ -20,11 +23,13 @@ from __future__ import annotations
 import argparse
 import os
 import time
+from types import SimpleNamespace
 
 import numpy as np
 
 from uavtraj.milp import SolverOptions, TrajectoryProblem, example_1, example_2
 from uavtraj.milp import constraints as C
+from uavtraj.milp.disjunctive import solve_disjunctive
 from uavtraj.milp.fixed import threat_rects
 from uavtraj.milp.rhc import RhcConfig, _initial_state, plan_receding
 
@@ -32,6 +37,9 @@ THESIS = {(1, 130): 72.468, (3, 155): 652.234, (1, 120): 35.516}
 
 
 def solve_example_1(boxes: int, N: int, method: str, bigm, limit: float):
+    """Solve Example 1; ``method`` ``"disjunctive-rebuild"`` is the first disjunctive version.
+
+    Returns ``(solution, wall time [s], LPs or None)``."""
     sc = example_1(boxes)
     v = sc.vehicles[0]
     s0 = _initial_state(v)[None]
@@ -39,7 +47,12 @@ def solve_example_1(boxes: int, N: int, method: str, bigm, limit: float):
     pb = TrajectoryProblem(s0, sf, N, 1.0, v.v_max, v.a_max, n_speed=20, n_accel=20, state_bounds=bigm == "tight")
     pb.add(C.boxes(pb.layout, 1000.0 * threat_rects(sc)))
     t0 = time.perf_counter()
-    sol = pb.solve(SolverOptions(time_limit=limit), method=method, bigm=bigm)
+    if method == "disjunctive-rebuild":
+        o = solve_disjunctive(pb, SolverOptions(time_limit=limit), persistent=False)
+        sol = SimpleNamespace(status=o.status, objective=o.objective, gap=o.gap, nodes=o.nodes, rounds=o.lps,
+                              message=o.message)
+    else:
+        sol = pb.solve(SolverOptions(time_limit=limit), method=method, bigm=bigm)
     return sol, time.perf_counter() - t0
 
 
@@ -48,6 +61,8 @@ def main() -> None:
     p.add_argument("--limit", type=float, default=600.0, help="time limit per fixed-horizon solve [s]")
     p.add_argument("--ex2-time", type=float, default=1500.0, help="simulated time of Example 2 [s]")
     p.add_argument("--skip-three", action="store_true", help="skip the three-box case")
+    p.add_argument("--skip-highs", action="store_true", help="skip HiGHS' MILP solver (minutes per case)")
+    p.add_argument("--skip-ex2", action="store_true", help="skip Example 2")
     args = p.parse_args()
     print(f"load average at start: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
     cases = [(1, 130)] + ([] if args.skip_three else [(3, 155)])
@@ -55,20 +70,35 @@ def main() -> None:
         print(f"\nExample 1, {'one box' if boxes == 1 else 'three boxes'}, N = {N} (thesis {THESIS[(boxes, N)]:.1f} s "
               f"with AMPL/CPLEX)")
         times = {}
-        for label, method, bigm in (("disjunctive B&B, HiGHS LPs", "disjunctive", "tight"),
-                                    ("HiGHS MILP, per-row big-M", "highs", "tight"),
-                                    ("HiGHS MILP, Omega = 8e5, free states", "highs", 8e5)):
+        runs = (("disjunctive B&B (default)", "disjunctive", "tight"),
+                ("disjunctive B&B, first version", "disjunctive-rebuild", "tight"),
+                ("HiGHS MILP, per-row big-M", "highs", "tight"),
+                ("HiGHS MILP, Omega = 8e5, free states", "highs", 8e5))
+        for label, method, bigm in runs:
+            if method == "highs" and args.skip_highs:
+                continue
+            load = os.getloadavg()[0]
             sol, t = solve_example_1(boxes, N, method, bigm, args.limit)
             times[label] = (t, sol)
             gap = "" if sol.status == "optimal" else f" (gap {sol.gap:.1%} at the limit)"
-            print(f"  {label:40s} {t:8.2f} s  {sol.status}{gap}  cost {sol.objective:.1f}  nodes {sol.nodes}")
-        ours = times["disjunctive B&B, HiGHS LPs"][0]
-        tight = times["HiGHS MILP, per-row big-M"][0]
-        plain = times["HiGHS MILP, Omega = 8e5, free states"][0]
-        print(f"  thesis / ours = {THESIS[(boxes, N)] / ours:.1f}x;  plain big-M / per-row big-M (same HiGHS) = "
-              f"{plain / tight:.2f}x;  HiGHS per-row big-M / disjunctive = {tight / ours:.2f}x"
-              + ("  (times at the limit are lower bounds)" if any(s.status != "optimal" for _, s in times.values())
-                 else ""))
+            lps = f"  LPs {sol.rounds}" if method.startswith("disjunctive") else ""
+            print(f"  {label:40s} {t:8.2f} s  {sol.status}{gap}  cost {sol.objective:.3f}  nodes {sol.nodes}{lps}"
+                  f"  (load {load:.2f})")
+        ours = times["disjunctive B&B (default)"][0]
+        first = times["disjunctive B&B, first version"][0]
+        line = (f"  thesis / default = {THESIS[(boxes, N)] / ours:.1f}x;  first version / default = {first / ours:.1f}x")
+        if not args.skip_highs:
+            tight = times["HiGHS MILP, per-row big-M"][0]
+            plain = times["HiGHS MILP, Omega = 8e5, free states"][0]
+            line += (f";  plain big-M / default = {plain / ours:.1f}x;  per-row big-M / default = {tight / ours:.1f}x;"
+                     f"  plain / per-row big-M (same HiGHS) = {plain / tight:.2f}x")
+        costs = [s.objective for _, s in times.values() if s.status == "optimal"]
+        line += f";  optimal costs agree to {np.ptp(costs) / max(costs):.1e} (relative)" if len(costs) > 1 else ""
+        print(line + ("  (times at the limit are lower bounds)"
+                      if any(s.status != "optimal" for _, s in times.values()) else ""))
+    if args.skip_ex2:
+        print(f"load average at the end: {os.getloadavg()[0]:.2f}")
+        return
     print(f"\nExample 2 (4.11), Table 4.1, receding horizon 10 x 1 s, {args.ex2_time:.0f} s simulated")
     cfg = RhcConfig.table_4_1(max_time=args.ex2_time, time_limit=0.5, stall_time=300.0)
     t0 = time.perf_counter()
