@@ -13,7 +13,7 @@ N = 155 (thesis 652 s, goal < 10 s), solved in the same run by
 and Example 2 (4.11) by receding horizon: per-step solve time p50/p95/max and total
 computation against simulated flight time (thesis 27,844 s for 1,286 s).
 
-    python benchmarks/bench_milp.py [--limit S] [--ex2-time S] [--skip-three] [--skip-highs] [--skip-ex2]
+    python benchmarks/bench_milp.py [--limit S] [--ex2-time S] [--skip-three | --only-three] [--skip-highs] [--skip-ex2]
 
 The machine is shared: the load average is printed with the numbers.
 """
@@ -61,11 +61,12 @@ def main() -> None:
     p.add_argument("--limit", type=float, default=600.0, help="time limit per fixed-horizon solve [s]")
     p.add_argument("--ex2-time", type=float, default=1500.0, help="simulated time of Example 2 [s]")
     p.add_argument("--skip-three", action="store_true", help="skip the three-box case")
+    p.add_argument("--only-three", action="store_true", help="only the three-box case")
     p.add_argument("--skip-highs", action="store_true", help="skip HiGHS' MILP solver (minutes per case)")
     p.add_argument("--skip-ex2", action="store_true", help="skip Example 2")
     args = p.parse_args()
     print(f"load average at start: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
-    cases = [(1, 130)] + ([] if args.skip_three else [(3, 155)])
+    cases = ([] if args.only_three else [(1, 130)]) + ([] if args.skip_three else [(3, 155)])
     for boxes, N in cases:
         print(f"\nExample 1, {'one box' if boxes == 1 else 'three boxes'}, N = {N} (thesis {THESIS[(boxes, N)]:.1f} s "
               f"with AMPL/CPLEX)")

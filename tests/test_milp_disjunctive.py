@@ -54,7 +54,8 @@ def test_default_equals_highs_on_the_plain_big_m_model(boxes, N):
 
 
 @pytest.mark.parametrize("kw", [dict(symmetry=False), dict(propagate=False), dict(split=False), dict(keep_basis=False),
-                                dict(plunge=25), dict(branching="fewest"), dict(persistent=False)])
+                                dict(plunge=25), dict(branching="fewest"), dict(eager=False),
+                                dict(persistent=False)])
 def test_each_exact_device_leaves_the_optimum_unchanged(kw):
     pb, R = _example_1(1, 40, 2.0)
     ref = solve_disjunctive(pb, OPT)

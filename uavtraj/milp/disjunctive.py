@@ -658,7 +658,7 @@ class _Propagator:
 def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, start: np.ndarray | None = None,
                       tol: float = 1e-6, plunge: int = 0, persistent: bool = True, symmetry: bool = True,
                       propagate: bool = True, keep_basis: bool = True, split: bool = True,
-                      branching: str = "violation") -> DisjunctiveOutcome:
+                      branching: str = "violation", eager: bool = True) -> DisjunctiveOutcome:
     """Exact disjunctive branch and bound for a :class:`~uavtraj.milp.problem.TrajectoryProblem`.
 
     Parameters
@@ -692,6 +692,10 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
     split : bool
         Node LP with the 1-norm slacks as a variable split and the rows implied by the
         column bounds dropped (:meth:`_NodeLp._split`); about 40 % fewer rows.
+    eager : bool
+        Solve a node's children as soon as it is branched (from its basis, the first one
+        without refactorising) and queue them by their own LP values; False: queue them
+        by the parent's value and solve them when taken.
     branching : {"violation", "fewest"}
         Branch on the most violated group, or on the violated group with the fewest
         possible alternatives (more nodes on Example 1).
@@ -818,7 +822,7 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
         return DisjunctiveOutcome("infeasible", None, np.nan, np.inf, np.nan, time.perf_counter() - t0, 0, lps,
                                   "a group has no alternative within the reachable bounds")
     # entries: (bound, depth, forced, plo, phi, basis)
-    stack: list[tuple] = [(-np.inf, 0, *root, None)]
+    stack: list[tuple] = [(-np.inf, 0, *root, None, None)]
     if start is not None:
         warm = []
         poss0 = prop.possible(root[1], root[2])
@@ -835,7 +839,7 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
         if warm:
             w = settle(root[0], root[1], root[2], tuple(warm))
             if w is not None:
-                stack.append((-np.inf, len(w[0]), *w, None))      # tried first
+                stack.append((-np.inf, len(w[0]), *w, None, None))      # tried first
     heap: list[tuple] = []
     counter = 0
     nodes = 0
@@ -845,38 +849,53 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
     def open_bounds() -> list[float]:
         return [h[0] for h in heap] + [s_[0] for s_ in stack]
 
-    while stack or heap:
+    def classify(obj: float, x: np.ndarray | None, forced: tuple, plo, phi):
+        """None: closed (infeasible, pruned or a new incumbent); else the group to branch on."""
+        nonlocal incumbent, inc_x
+        if x is None or prunes(obj):
+            return None
+        f, g, _ = worst(x, {(ff, gg) for (ff, gg, _) in forced},
+                        prop.possible(plo, phi) if branching == "fewest" else None)
+        if f < 0:
+            if obj < incumbent:
+                incumbent, inc_x = obj, x
+            return None
+        return f, g
+
+    timed_out = False
+    while (stack or heap) and not timed_out:
         if time.perf_counter() - t0 >= options.time_limit or (options.node_limit and nodes >= options.node_limit):
             status = "time_limit"
             best_open = min(open_bounds())
             break
         if stack and not np.isfinite(incumbent) and nodes < plunge:
-            bound, depth, forced, plo, phi, basis = stack.pop()
+            bound, depth, forced, plo, phi, basis, pre = stack.pop()
         else:
             if stack:
                 for e in stack:
                     heapq.heappush(heap, (e[0], -e[1], counter) + e[2:])
                     counter += 1
                 stack = []
-            bound, negdepth, _, forced, plo, phi, basis = heapq.heappop(heap)
+            bound, negdepth, _, forced, plo, phi, basis, pre = heapq.heappop(heap)
             depth = -negdepth
         if prunes(bound):
             continue
-        obj, x = node_lp(forced, basis if keep_basis else None)
-        nodes += 1
-        if x is None:
-            if np.isnan(obj):
+        if pre is None:
+            obj, x = node_lp(forced, basis if keep_basis else None)
+            nodes += 1
+            if x is None and np.isnan(obj):
                 status = "time_limit"
                 best_open = min([bound] + open_bounds())
                 break
-            continue
-        if prunes(obj):
-            continue
-        f, g, _ = worst(x, {(ff, gg) for (ff, gg, _) in forced},
-                        prop.possible(plo, phi) if branching == "fewest" else None)
-        if f < 0:
-            incumbent, inc_x = obj, x
-            continue
+            fg = classify(obj, x, forced, plo, phi)
+            if fg is None:
+                continue
+            f, g = fg
+            basis = lp.basis() if keep_basis else None
+            fresh = True                        # the LP holds this node's optimum
+        else:
+            obj, x, f, g = pre
+            fresh = False
         viol = fams[f].violation(x)[g]
         allowed = options_of(plo, phi, f, g) if propagate else prop_static[f][g]
         kids = []
@@ -888,13 +907,27 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
                 pruned_early += 1
                 continue
             kids.append(ch)
-        bs = lp.basis() if keep_basis and kids else None
+        entries = []
+        for ch in kids:
+            if not eager:
+                entries.append((obj, depth + 1, *ch, basis, None))
+                continue
+            cobj, cx = node_lp(ch[0], None if fresh or not keep_basis else basis)
+            nodes += 1
+            fresh = False
+            if cx is None and np.isnan(cobj):
+                status, timed_out = "time_limit", True
+                best_open = min([obj] + open_bounds())
+                break
+            cfg = classify(cobj, cx, ch[0], ch[1], ch[2])
+            if cfg is not None:
+                entries.append((cobj, depth + 1, *ch, lp.basis() if keep_basis else None, (cobj, cx) + cfg))
         if not np.isfinite(incumbent) and nodes < plunge:
-            for ch in reversed(kids):
-                stack.append((obj, depth + 1, *ch, bs))
+            for e in reversed(entries):
+                stack.append(e)
         else:
-            for ch in kids:
-                heapq.heappush(heap, (obj, -(depth + 1), counter, *ch, bs))
+            for e in entries:
+                heapq.heappush(heap, (e[0], -e[1], counter) + e[2:])
                 counter += 1
     elapsed = time.perf_counter() - t0
     stats = (f"LP time {lp.lp_time:.3f} s, {lp.iterations} simplex iterations, {pruned_early} children closed "
