@@ -20,8 +20,27 @@ the nodes are then small MILPs.
 
 The first node of a warm start (the shifted previous plan) forces, for every group the
 guess violates, the alternative the guess is closest to, which usually gives the
-incumbent at once; without one the search plunges depth-first for a few nodes.
-Infeasibility, time limits and errors come back as statuses.
+incumbent at once.  Infeasibility, time limits and errors come back as statuses.
+
+:func:`solve_disjunctive` (the default) adds exact devices, each of which leaves the
+optimal cost unchanged (``tests/test_milp_disjunctive.py`` checks each against HiGHS'
+MILP on the plain big-M model), measured on Example 1 (``benchmarks/bench_milp.py``):
+
+* one node LP for the whole search (:class:`_NodeLp`): every alternative's row is in it
+  with an infinite bound until forced, so a node is a few bound changes and a dual
+  simplex from its parent's basis (Devex weights, row-switch pricing), never a rebuild;
+* the 1-norm slacks as a variable split (:math:`z - z_f = p - q`, cost :math:`p + q`) and
+  the rows implied by the reachable bounds dropped: 40 % fewer rows;
+* node bound propagation along the path (:class:`_Propagator`): a forced wall bounds the
+  positions at every step, so alternatives that cannot hold are not branched on and a
+  group left with one alternative is forced;
+* mirror symmetry (:func:`mirror`): if reflecting about an axis maps the problem onto
+  itself, one coordinate at one step is bounded to its side of the axis;
+* children solved as soon as their parent is branched and queued by their own values
+  (best-first).
+
+The first implementation, which built and solved every node LP from scratch, is kept as
+``solve_disjunctive(..., persistent=False)`` for the benchmark.
 
 Examples
 --------
@@ -47,7 +66,7 @@ import scipy.sparse as sp
 
 from ._highs import SolveOutcome, SolverOptions, SparseMilp, solve
 
-__all__ = ["solve_disjunctive", "DisjunctiveOutcome"]
+__all__ = ["solve_disjunctive", "DisjunctiveOutcome", "mirror"]
 
 
 @dataclass
@@ -74,7 +93,9 @@ class _Node:
 
 def _solve_rebuild(problem, options: SolverOptions = SolverOptions(), *, start: np.ndarray | None = None,
                    tol: float = 1e-6, plunge: int = 25) -> DisjunctiveOutcome:
-    """Exact disjunctive branch and bound for a :class:`~uavtraj.milp.problem.TrajectoryProblem`.
+    """The first disjunctive branch and bound: every node LP built and solved from scratch.
+
+    Kept as the reference of the benchmark (``solve_disjunctive(..., persistent=False)``).
 
     Parameters
     ----------
