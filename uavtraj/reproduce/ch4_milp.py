@@ -310,9 +310,10 @@ def ex_4_11(profile: str) -> Result:
 
 
 def _dynamic_task(task: tuple) -> dict:
-    seed_index, seed, dt, max_time, limit = task
+    seed_index, seed, dt, max_time, limit, ctg = task
     sc = random_scenarios("dynamic", seed_index + 1, seed)[seed_index]
-    cfg = RhcConfig.table_4_2(dt=dt, max_time=max_time, stall_time=200.0 if dt > 1.0 else 400.0, time_limit=limit)
+    cfg = RhcConfig.table_4_2(dt=dt, max_time=max_time, stall_time=200.0 if dt > 1.0 else 400.0, time_limit=limit,
+                              cost_to_go=ctg)
     res = plan_receding(sc, cfg)
     z = sc.vehicles[0].start[2]
     n = int(np.count_nonzero(res.active[0])) + 1
@@ -333,23 +334,32 @@ def ex_4_12(profile: str) -> Result:
     n, dt = (5, 5.0) if quick else (100, 1.0)
     seed = 0
     limit = 0.2 if quick else EX12_TIME_LIMIT
-    tasks = [(i, seed, dt, 1500.0, limit) for i in range(n)]
+    tasks = [(i, seed, dt, 1500.0, limit, ctg) for ctg in ("none", "visibility") for i in range(n)]
     mv_cfg = RhcConfig.table_4_2(dt=5.0, horizon=5, max_time=300.0 if quick else 2000.0, stall_time=200.0,
                                  time_limit=limit)
     t0 = time.perf_counter()
-    res = _pmap(_dynamic_task, tasks, _workers())
+    res_all = _pmap(_dynamic_task, tasks, _workers())
     wall = time.perf_counter() - t0
-    arr = {k: np.array([r[k] for r in res]) for k in res[0]}
-    reached = arr["reached"].astype(bool)
-    rows: list[dict[str, Any]] = [{
-        "case": f"{n} random scenarios", "success_rate": float(reached.mean()), "success_rate_thesis": EX12_SUCCESS_THESIS,
-        "peak_step_time": float(arr["peak_time"].max()), "peak_step_time_thesis": EX12_TIME_LIMIT,
-        "steps_over_limit": int(arr["time_limit_steps"].sum()), "rescue_steps": int(arr["rescue"].sum()),
-        "total_time_median": float(np.median(arr["total_time"])), "total_time_max": float(arr["total_time"].max()),
-        "avg_risk_median": float(np.median(arr["avg_risk"])), "avg_risk_max": float(arr["avg_risk"].max()),
-        "avg_risk_max_thesis": 0.16, "flight_time_median": float(np.median(arr["flight_time"][reached]))
-        if reached.any() else None, "wall_time": wall,
-    }]
+    rows: list[dict[str, Any]] = []
+    for variant, res in (("printed cost", res_all[:n]), ("cost-to-go", res_all[n:])):
+        a = {k: np.array([r[k] for r in res]) for k in res[0]}
+        ok = a["reached"].astype(bool)
+        row = {
+            "case": f"{n} random scenarios" + (" (cost-to-go)" if variant == "cost-to-go" else ""), "variant": variant,
+            "success_rate": float(ok.mean()), "success_rate_thesis": EX12_SUCCESS_THESIS,
+            "peak_step_time": float(a["peak_time"].max()), "peak_step_time_thesis": EX12_TIME_LIMIT,
+            "steps_over_limit": int(a["time_limit_steps"].sum()), "rescue_steps": int(a["rescue"].sum()),
+            "total_time_median": float(np.median(a["total_time"])), "total_time_max": float(a["total_time"].max()),
+            "avg_risk_median": float(np.median(a["avg_risk"])), "avg_risk_max": float(a["avg_risk"].max()),
+            "avg_risk_max_thesis": 0.16, "flight_time_median": float(np.median(a["flight_time"][ok]))
+            if ok.any() else None, "max_penetration_km": float(a["max_penetration"].max()),
+        }
+        if variant == "printed cost":
+            row["wall_time"] = wall
+            arr, reached = a, ok
+        else:
+            ctg_arr = a
+        rows.append(row)
     # the multi-vehicle case: Example 2 with dynamic boundaries, horizon 5 x 5 s
     sc = example_2()
     mv = plan_receding(sc, mv_cfg)
@@ -372,6 +382,7 @@ def ex_4_12(profile: str) -> Result:
                  "compute_time": float(ctg.solve_times.sum()), "flight_time": float(np.nanmax(ctg.flight_time)),
                  "rescue_steps": ctg.counts()["rescue"], "time_limit_steps": ctg.counts()["time_limit"]})
     data: dict[str, Any] = {k: v for k, v in arr.items()}
+    data.update({f"ctg_{k}": v for k, v in ctg_arr.items()})
     data.update(_rhc_data(mv, prefix="mv_"))
     data.update(_rhc_data(ctg, prefix="mv_ctg_"))
     data.update({"centres": np.array([t.position[:2] for t in sc.threats]), "ranges": np.array([t.range for t in sc.threats]),
@@ -387,6 +398,9 @@ def ex_4_12(profile: str) -> Result:
         "so vehicles that overshoot loiter; most failures are such loiters near a SAM or near the goal.",
         "Steps that reach the 1.5 s limit use their incumbent, so those steps (and the run after them) depend on the "
         "machine's speed; the rest is deterministic (one thread, fixed seed).",
+        "Beyond the thesis, the rows marked cost-to-go fly the same scenarios with RhcConfig(cost_to_go='visibility'): "
+        "the terminal 1-norm aims at the next corner of the shortest path round the known boxes instead of at the "
+        "goal, so a wall the 5 s look-ahead cannot see round no longer stops the vehicle.",
         "Average risk is the chapter-5 overall risk (eq. 5.2.7, library default RiskModel) averaged over the flown "
         "samples at 2 km altitude.",
         "The multi-vehicle rows plan the three UAVs of Example 2 jointly with dynamic boundaries, 5 x 5 s (4.12).",
