@@ -326,6 +326,26 @@ def _dynamic_task(task: tuple) -> dict:
             "max_penetration": max(s.violation for s in res.steps)}
 
 
+def _dynamic_arrays(res: list[dict]) -> dict[str, np.ndarray]:
+    """The per-scenario records of :func:`_dynamic_task` as one array per quantity."""
+    return {k: np.array([r[k] for r in res]) for k in res[0]}
+
+
+def _dynamic_summary(a: dict[str, np.ndarray]) -> dict[str, Any]:
+    """One ex-4.12 row from the per-scenario arrays: success rate, computation, risk, flight time."""
+    ok = a["reached"].astype(bool)
+    return {
+        "success_rate": float(ok.mean()), "success_rate_thesis": EX12_SUCCESS_THESIS,
+        "peak_step_time": float(a["peak_time"].max()), "peak_step_time_thesis": EX12_TIME_LIMIT,
+        "steps_over_limit": int(a["time_limit_steps"].sum()), "rescue_steps": int(a["rescue"].sum()),
+        "total_time_median": float(np.median(a["total_time"])), "total_time_max": float(a["total_time"].max()),
+        "avg_risk_median": float(np.median(a["avg_risk"])), "avg_risk_max": float(a["avg_risk"].max()),
+        "avg_risk_max_thesis": 0.16,
+        "flight_time_median": float(np.median(a["flight_time"][ok])) if ok.any() else None,
+        "max_penetration_km": float(a["max_penetration"].max()),
+    }
+
+
 @register("ex-4.12", "Dynamic boundaries: 100 random scenarios and three UAVs (4.12, figs. 4.18-4.21)", page="milp",
           figures=[plots.fig_4_18, plots.fig_4_19, plots.fig_4_20, plots.fig_4_21, plots.fig_4_20_cost_to_go],
           heavy=True)
@@ -340,26 +360,12 @@ def ex_4_12(profile: str) -> Result:
     t0 = time.perf_counter()
     res_all = _pmap(_dynamic_task, tasks, _workers())
     wall = time.perf_counter() - t0
-    rows: list[dict[str, Any]] = []
-    for variant, res in (("printed cost", res_all[:n]), ("cost-to-go", res_all[n:])):
-        a = {k: np.array([r[k] for r in res]) for k in res[0]}
-        ok = a["reached"].astype(bool)
-        row = {
-            "case": f"{n} random scenarios" + (" (cost-to-go)" if variant == "cost-to-go" else ""), "variant": variant,
-            "success_rate": float(ok.mean()), "success_rate_thesis": EX12_SUCCESS_THESIS,
-            "peak_step_time": float(a["peak_time"].max()), "peak_step_time_thesis": EX12_TIME_LIMIT,
-            "steps_over_limit": int(a["time_limit_steps"].sum()), "rescue_steps": int(a["rescue"].sum()),
-            "total_time_median": float(np.median(a["total_time"])), "total_time_max": float(a["total_time"].max()),
-            "avg_risk_median": float(np.median(a["avg_risk"])), "avg_risk_max": float(a["avg_risk"].max()),
-            "avg_risk_max_thesis": 0.16, "flight_time_median": float(np.median(a["flight_time"][ok]))
-            if ok.any() else None, "max_penetration_km": float(a["max_penetration"].max()),
-        }
-        if variant == "printed cost":
-            row["wall_time"] = wall
-            arr, reached = a, ok
-        else:
-            ctg_arr = a
-        rows.append(row)
+    arr = _dynamic_arrays(res_all[:n])
+    ctg_arr = _dynamic_arrays(res_all[n:])
+    rows: list[dict[str, Any]] = [
+        {"case": f"{n} random scenarios", "variant": "printed cost", **_dynamic_summary(arr), "wall_time": wall},
+        {"case": f"{n} random scenarios (cost-to-go)", "variant": "cost-to-go", **_dynamic_summary(ctg_arr)},
+    ]
     # the multi-vehicle case: Example 2 with dynamic boundaries, horizon 5 x 5 s
     sc = example_2()
     mv = plan_receding(sc, mv_cfg)
