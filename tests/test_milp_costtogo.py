@@ -99,3 +99,23 @@ def test_without_boxes_the_aim_is_the_goal():
     a = aim_points([[0.0, 0.0], [5.0, 5.0]], [[10.0, 0.0], [10.0, 0.0]], np.zeros((0, 4)), reach=1.0)
     np.testing.assert_allclose(a.aim, [[10.0, 0.0], [10.0, 0.0]])
     np.testing.assert_allclose(a.cost_to_go, [10.0, math.hypot(5.0, 5.0)])
+
+
+def test_with_dynamic_boxes_the_aim_is_outside_every_orientation_of_the_box():
+    # a dynamic box (half-width R, turned to the line of sight) lies inside the circle of radius sqrt(2) R, whatever
+    # the line of sight; the graph uses the axis-aligned square of half-width sqrt(2) R plus the margin, so its
+    # corners are at least sqrt(2) R + margin from the radar along each axis: outside every orientation
+    from uavtraj.milp import RecedingHorizonPlanner
+
+    R = 3.0
+    sc = Scenario(Area(0, 40, 0, 40), (Threat((20.0, 20.0, 0.0), R),),
+                  (Vehicle((5.0, 20.5, 0.0), (35.0, 20.0, 0.0), speed=100.0, heading=0.0, v_min=50.0, v_max=150.0,
+                           a_max=10.0),))
+    pl = RecedingHorizonPlanner(sc, RhcConfig(horizon=4, dt=2.0, boundaries="dynamic", cost_to_go="visibility",
+                                              ctg_margin=0.5))
+    aim, _ = pl.aim()
+    a = aim[0] / 1000.0
+    # by hand: the nearer corner of [20 - 4.743, 20 + 4.743]^2 seen from (5, 20.5) is the upper west one
+    h = math.sqrt(2.0) * R + 0.5
+    np.testing.assert_allclose(a, [20.0 - h, 20.0 + h], atol=1e-9)
+    assert math.hypot(*(a - 20.0)) > math.sqrt(2.0) * R

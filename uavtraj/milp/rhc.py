@@ -135,8 +135,9 @@ class RhcConfig:
         ``"visibility"`` (beyond the thesis; Bellingham, Richards & How 2002): at every
         step, the *aim point* of :func:`uavtraj.milp.costtogo.aim_points` — the first
         corner on the shortest path to the goal in the visibility graph of the known
-        threats' boxes (half-width ``box_scale R``, or ``dynamic_scale R`` with dynamic
-        boundaries), skipping corners within ``v_max N dt`` of the vehicle.  The remaining
+        threats' boxes (half-width ``box_scale R``; with dynamic boundaries
+        ``sqrt(2) dynamic_scale R``, which holds the turning box in every orientation),
+        skipping corners within ``v_max N dt`` of the vehicle.  The remaining
         graph length from the aim point is a constant of the step's MILP, so the plan
         minimises the 1-norm to the aim point plus the cost-to-go.  With dynamic
         boundaries the boxes keep their line of sight to the goal (4.12.34) and the
@@ -586,7 +587,9 @@ class RecedingHorizonPlanner:
         cfg = self.config
 
         live = [t for t, k in zip(self.scenario.threats, self.known) if k and t.is_active(self.t)]
-        scale = cfg.dynamic_scale if cfg.boundaries == "dynamic" else cfg.box_scale
+        # a dynamic box turns with the line of sight: the axis-aligned square of half-width sqrt(2) R holds it in
+        # every orientation, so the graph's corners stay outside the MILP's boxes
+        scale = cfg.dynamic_scale * math.sqrt(2.0) if cfg.boundaries == "dynamic" else cfg.box_scale
         if cfg.boundaries == "none" or not live:
             rects = np.zeros((0, 4))
         else:

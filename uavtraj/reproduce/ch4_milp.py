@@ -34,10 +34,16 @@ EX1_NMIN_THESIS = {"one box": 130, "three boxes": 155}
 EX2_THESIS = {"UAV1": (1286.0, 27844.0), "UAV2": (1216.0, 27595.0), "UAV3": (856.0, 6386.3)}
 EX2_MAX_STEP_THESIS = 5473.0
 EX2_COST_THESIS = 1.1899e13
+#: Example 2 is flown for this long [s]: the thesis' slowest UAV (UAV1) took 1286 s.
+EX2_MAX_TIME = 1500.0
 
 #: 4.12: success rate of the 100 random scenarios and the per-step limit [s].
 EX12_SUCCESS_THESIS = 0.99
 EX12_TIME_LIMIT = 1.5
+#: 4.12: simulated time a random scenario may take to arrive [s].  The thesis prints no limit and
+#: lets a UAV loiter "in order to find a safe path" (its scenario 24); 4000 s is 1.8 times the
+#: straight 226 km at the minimum speed of 100 m/s.
+EX12_MAX_TIME = 4000.0
 
 
 def _workers() -> int:
@@ -216,7 +222,8 @@ def _ex2_rows(sc: Any, res: RhcResult, variant: str, suffix: str) -> list[dict[s
         rows.append({"vehicle": v.name + suffix, "variant": variant, "reached": bool(res.reached[k]),
                      "flight_time": float(res.flight_time[k]), "flight_time_thesis": ft,
                      "compute_time": _compute_until(res, k), "compute_time_thesis": ct,
-                     "path_length_km": float(res.path_length()[k])})
+                     "path_length_km": float(res.path_length()[k]),
+                     "final_distance_km": float(np.hypot(*(res.positions[k, -1] - np.asarray(v.goal[:2]))))})
     st = res.solve_times
     D = _pair_distances(res)
     total = float(st.sum())
@@ -254,9 +261,9 @@ def _compute_until(res: RhcResult, k: int) -> float:
 def ex_4_11(profile: str) -> Result:
     quick = profile == "quick"
     if quick:
-        cfg = RhcConfig.table_4_1(dt=2.0, horizon=5, max_time=400.0, time_limit=0.2, stall_time=200.0)
-    else:
-        cfg = RhcConfig.table_4_1(max_time=1500.0, time_limit=0.5, stall_time=300.0)
+        cfg = RhcConfig.table_4_1(dt=2.0, horizon=5, max_time=400.0, time_limit=0.2, stall_time=None)
+    else:   # 1500 s: the thesis' slowest UAV took 1286 s
+        cfg = RhcConfig.table_4_1(max_time=EX2_MAX_TIME, time_limit=0.5, stall_time=None)
     sc = example_2()
     res = plan_receding(sc, cfg)
     # beyond the thesis: the same run with the visibility-graph cost-to-go, long enough to arrive
@@ -277,20 +284,23 @@ def ex_4_11(profile: str) -> Result:
         f"Each step's MILP stops at a certified absolute gap of 100 cost units per horizon step (metres and m/s) or "
         f"at {cfg.time_limit:g} s, so that a plan is ready within the {cfg.dt:g} s step (real time; the thesis had no "
         "limit and one step took 5,473 s). A step that ends with an incumbent uses it ('time_limit'); one without an "
-        "acceptable plan flies the rest of the previous plan (7.4's safe rescue). A UAV whose distance to the goal "
-        f"has not improved for {cfg.stall_time:g} s is stopped as not arrived.",
+        "acceptable plan flies the rest of the previous plan (7.4's safe rescue). The UAVs are flown for "
+        f"{cfg.max_time:g} s (the thesis' slowest took 1,286 s) and are never stopped for lack of progress.",
     ]
     status = "approximate"
     if not bool(np.all(res.reached)):
         status = "differs"
         notes.append(
-            "Not every UAV arrives, unlike the thesis (856-1,286 s). With the printed cost — the 1-norm "
+            f"Not every UAV arrives within {cfg.max_time:g} s, unlike the thesis (856-1,286 s). With the printed cost "
+            "— the 1-norm "
             "|x - x_f| + |y - y_f| + |v| — the fastest descent of the cost is along the 45-degree diagonals, so all three "
             "UAVs head for the line y = 100 km and meet the west wall of the 25 km radar at (100, 100), which lies on "
             "that line between them and the goal; along the wall the 1-norm grows in both directions, and a 10 s "
             "look-ahead never sees the way round. They loiter there at minimum speed, which is also where the MILPs are "
-            "hard (600 minimum-speed binaries). What let the thesis' UAVs get round is not printed (target state s_f, "
-            "tie-breaking, solver tolerances).")
+            "hard (600 minimum-speed binaries), and work along the wall only slowly, turning off it again and again — "
+            "the behaviour that section 4.12 gives as the reason for its dynamic boundaries; final_distance_km is "
+            "where each UAV is when the run ends. What let the thesis' UAVs of 4.11 get round within 1,286 s is not "
+            "printed (target state s_f, tie-breaking, solver tolerances).")
     arrived = ", ".join(f"{v.name} {ctg.flight_time[k]:.0f} s" if ctg.reached[k] else f"{v.name} not arrived"
                         for k, v in enumerate(sc.vehicles))
     notes.append(
@@ -299,8 +309,8 @@ def ex_4_11(profile: str) -> Result:
         f"{ctg_cfg.ctg_margin:g} km), skipping corners within v_max T of the UAV — the cost-to-go of Bellingham, "
         "Richards & How (2002); the remaining graph length is a constant of each step's MILP. The boxes of the 25 km "
         "radars at (100, 100), (50, 45) and (50, 155) touch corner to corner, so the west side is one wall from "
-        "y = 17.5 to 182.5 km and the graph routes UAV1 south and UAV2, UAV3 north round it. Progress for the stall "
-        f"rule is measured along the graph. Arrival: {arrived} (thesis 1,286, 1,216 and 856 s).")
+        "y = 17.5 to 182.5 km and the graph routes UAV1 south and UAV2, UAV3 north round it. "
+        f"Arrival: {arrived} (thesis 1,286, 1,216 and 856 s).")
     notes.append("The thesis' trajectories (fig. 4.9) are not printed as numbers; they are compared as behaviour "
                  "(who arrives, how fast the planning is), not digit by digit.")
     if quick:
@@ -312,8 +322,7 @@ def ex_4_11(profile: str) -> Result:
 def _dynamic_task(task: tuple) -> dict:
     seed_index, seed, dt, max_time, limit, ctg = task
     sc = random_scenarios("dynamic", seed_index + 1, seed)[seed_index]
-    cfg = RhcConfig.table_4_2(dt=dt, max_time=max_time, stall_time=200.0 if dt > 1.0 else 400.0, time_limit=limit,
-                              cost_to_go=ctg)
+    cfg = RhcConfig.table_4_2(dt=dt, max_time=max_time, stall_time=None, time_limit=limit, cost_to_go=ctg)
     res = plan_receding(sc, cfg)
     z = sc.vehicles[0].start[2]
     n = int(np.count_nonzero(res.active[0])) + 1
@@ -324,6 +333,13 @@ def _dynamic_task(task: tuple) -> dict:
             "path_length": float(res.path_length()[0]), "rescue": res.counts()["rescue"],
             "time_limit_steps": res.counts()["time_limit"], "steps": len(res.steps),
             "max_penetration": max(s.violation for s in res.steps)}
+
+
+def _ex12_task(task: tuple) -> Any:
+    """One task of ex-4.12: a random scenario (:func:`_dynamic_task`) or ``("three", config)``, Example 2's UAVs."""
+    if task[0] == "three":
+        return plan_receding(example_2(), task[1])
+    return _dynamic_task(task)
 
 
 def _dynamic_arrays(res: list[dict]) -> dict[str, np.ndarray]:
@@ -346,6 +362,18 @@ def _dynamic_summary(a: dict[str, np.ndarray]) -> dict[str, Any]:
     }
 
 
+def _long_loiters(a: dict[str, np.ndarray]) -> str:
+    """A sentence on the scenarios that arrive only after a long loiter (flight time over 1500 s)."""
+    ok = a["reached"].astype(bool)
+    late = ok & (a["flight_time"] > 1500.0)
+    if not late.any():
+        return "Every arriving UAV arrives within 1500 s."
+    ft = a["flight_time"][late]
+    return (f"{int(late.sum())} scenarios arrive only after such a loiter, in {ft.min():.0f}-{ft.max():.0f} s of flight "
+            "(over 1500 s); an earlier version of this target stopped a UAV after 400 s without getting closer to the "
+            "goal and counted them as failures.")
+
+
 @register("ex-4.12", "Dynamic boundaries: 100 random scenarios and three UAVs (4.12, figs. 4.18-4.21)", page="milp",
           figures=[plots.fig_4_18, plots.fig_4_19, plots.fig_4_20, plots.fig_4_21, plots.fig_4_20_cost_to_go],
           heavy=True)
@@ -354,11 +382,13 @@ def ex_4_12(profile: str) -> Result:
     n, dt = (5, 5.0) if quick else (100, 1.0)
     seed = 0
     limit = 0.2 if quick else EX12_TIME_LIMIT
-    tasks = [(i, seed, dt, 1500.0, limit, ctg) for ctg in ("none", "visibility") for i in range(n)]
-    mv_cfg = RhcConfig.table_4_2(dt=5.0, horizon=5, max_time=300.0 if quick else 2000.0, stall_time=200.0,
+    mv_cfg = RhcConfig.table_4_2(dt=5.0, horizon=5, max_time=300.0 if quick else EX12_MAX_TIME, stall_time=None,
                                  time_limit=limit)
+    # the two three-UAV runs are the longest tasks: first into the pool, the random scenarios fill in around them
+    tasks: list[tuple] = [("three", mv_cfg), ("three", replace(mv_cfg, cost_to_go="visibility"))]
+    tasks += [(i, seed, dt, EX12_MAX_TIME, limit, ctg) for ctg in ("none", "visibility") for i in range(n)]
     t0 = time.perf_counter()
-    res_all = _pmap(_dynamic_task, tasks, _workers())
+    mv, ctg, *res_all = _pmap(_ex12_task, tasks, _workers())
     wall = time.perf_counter() - t0
     arr = _dynamic_arrays(res_all[:n])
     ctg_arr = _dynamic_arrays(res_all[n:])
@@ -368,7 +398,6 @@ def ex_4_12(profile: str) -> Result:
     ]
     # the multi-vehicle case: Example 2 with dynamic boundaries, horizon 5 x 5 s
     sc = example_2()
-    mv = plan_receding(sc, mv_cfg)
     D = _pair_distances(mv)
     for k, v in enumerate(sc.vehicles):
         rows.append({"case": f"three UAVs, {v.name}", "reached": bool(mv.reached[k]),
@@ -376,8 +405,7 @@ def ex_4_12(profile: str) -> Result:
     rows.append({"case": "three UAVs", "min_pair_distance_km": float(np.nanmin(D)),
                  "max_penetration_km": max(s.violation for s in mv.steps), "step_time_max": float(mv.solve_times.max()),
                  "compute_time": float(mv.solve_times.sum()), "flight_time": float(np.nanmax(mv.flight_time))})
-    # beyond the thesis: the same with the visibility-graph cost-to-go, long enough to arrive
-    ctg = plan_receding(sc, replace(mv_cfg, cost_to_go="visibility", max_time=2000.0))
+    # beyond the thesis: the same with the visibility-graph cost-to-go
     for k, v in enumerate(sc.vehicles):
         rows.append({"case": f"three UAVs (cost-to-go), {v.name}", "variant": "cost-to-go",
                      "reached": bool(ctg.reached[k]), "flight_time": float(ctg.flight_time[k]),
@@ -399,23 +427,30 @@ def ex_4_12(profile: str) -> Result:
         "from uavtraj.scenario.random_scenarios('dynamic', n, 0) (5-10 SAMs of 7 or 25 km in 200 x 200 km, start "
         "(20, 20), goal (180, 180)); the thesis' own random draws are not available, so the per-scenario numbers are "
         "a different sample of the same distribution.",
-        "Success means coming within max(v_max dt, v_min^2/a_max) of the goal (1 km here) before 1500 s and without "
-        "400 s (200 s with 5 s steps) of no progress. A 5 s horizon cannot plan the 30 s turn back after a near miss, "
-        "so vehicles that overshoot loiter; most failures are such loiters near a SAM or near the goal.",
+        f"Success means coming within max(v_max dt, v_min^2/a_max) of the goal (1 km here) within {EX12_MAX_TIME:g} s "
+        "of flight. As in the thesis, a UAV that meets a wall of overlapping boxes is not stopped: it loiters along the "
+        "wall (the thesis' scenario 24, 'it starts loitering in order to find a safe path') until the line of sight "
+        "turns the boxes and the distance-scaled rewards let it slide past an edge. "
+        f"{_long_loiters(arr)}",
         "Steps that reach the 1.5 s limit use their incumbent, so those steps (and the run after them) depend on the "
         "machine's speed; the rest is deterministic (one thread, fixed seed).",
         "Beyond the thesis, the rows marked cost-to-go fly the same scenarios with RhcConfig(cost_to_go='visibility'): "
         "the terminal 1-norm aims at the next corner of the shortest path round the known boxes instead of at the "
-        "goal, so a wall the 5 s look-ahead cannot see round no longer stops the vehicle.",
+        "goal, so a wall the 5 s look-ahead cannot see round no longer needs a loiter to get past.",
         "Average risk is the chapter-5 overall risk (eq. 5.2.7, library default RiskModel) averaged over the flown "
         "samples at 2 km altitude.",
         "The multi-vehicle rows plan the three UAVs of Example 2 jointly with dynamic boundaries, 5 x 5 s (4.12).",
     ]
-    if not bool(np.all(mv.reached)):
-        notes.append("With dynamic boundaries the three UAVs of Example 2 still meet in front of the 25 km radar at "
-                     "(100, 100), which lies on the 1-norm's preferred line y = 100 km to the goal; the rewards of "
-                     "4.12.37 pay nothing for moving sideways while outside a box, so they do not slide round it and "
-                     "are stopped after 200 s without progress. The thesis shows them arriving (fig. 4.20).")
+    mv_arrived = ", ".join(f"{v.name} {mv.flight_time[k]:.0f} s" if mv.reached[k] else f"{v.name} not arrived"
+                           for k, v in enumerate(sc.vehicles))
+    notes.append("With dynamic boundaries the three UAVs of Example 2 meet in front of the 25 km radar at (100, 100), "
+                 "which lies on the 1-norm's preferred line y = 100 km to the goal, and loiter along its west wall"
+                 + (" until the turning boxes let them slide past: " if bool(np.all(mv.reached)) else "; ")
+                 + mv_arrived + f" (flown for at most {mv_cfg.max_time:g} s). "
+                 "The thesis shows them arriving (fig. 4.20) and says the dynamic boundaries remove the long loiters "
+                 "of fixed boxes; its flight times for this run are not printed. Loitering three UAVs at minimum "
+                 f"speed make hard MILPs: {mv.counts()['time_limit']} steps used their incumbent at the "
+                 f"{mv_cfg.time_limit:g} s limit and {mv.counts()['rescue']} flew the safe rescue.")
     arrived = ", ".join(f"{v.name} {ctg.flight_time[k]:.0f} s" if ctg.reached[k] else f"{v.name} not arrived"
                         for k, v in enumerate(sc.vehicles))
     notes.append("Beyond the thesis, rows '(cost-to-go)': the three UAVs with dynamic boundaries and the terminal "
