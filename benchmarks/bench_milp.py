@@ -10,8 +10,9 @@ N = 155 (thesis 652 s, goal < 10 s), solved in the same run by
 * HiGHS' MILP solver on the big-M model with per-row constants and reachable-state bounds,
 * HiGHS' MILP solver on the thesis' formulation: free states, one constant Omega = 8e5,
 
-and Example 2 (4.11) by receding horizon: per-step solve time p50/p95/max and total
-computation against simulated flight time (thesis 27,844 s for 1,286 s).
+and Example 2 (4.11) by receding horizon, with the printed cost and with the visibility-graph
+cost-to-go: per-step solve time p50/p95/max and total computation against the flight time
+of the last UAV (thesis 27,844 s for 1,286 s).
 
     python benchmarks/bench_milp.py [--limit S] [--ex2-time S] [--skip-three | --only-three] [--skip-highs] [--skip-ex2]
 
@@ -101,16 +102,20 @@ def main() -> None:
         print(f"load average at the end: {os.getloadavg()[0]:.2f}")
         return
     print(f"\nExample 2 (4.11), Table 4.1, receding horizon 10 x 1 s, {args.ex2_time:.0f} s simulated")
-    cfg = RhcConfig.table_4_1(max_time=args.ex2_time, time_limit=0.5, stall_time=300.0)
-    t0 = time.perf_counter()
-    res = plan_receding(example_2(), cfg)
-    wall = time.perf_counter() - t0
-    st = res.solve_times
-    flown = float(res.t[-1])
-    print(f"  steps {len(st)}: solve time p50 {np.median(st) * 1e3:.1f} ms, p95 {np.percentile(st, 95) * 1e3:.1f} ms, "
-          f"max {st.max():.3f} s (thesis max 5473 s); statuses {res.counts()}")
-    print(f"  total computation {st.sum():.1f} s for {flown:.0f} s of flight: {st.sum() / flown:.3f} s per flight second "
-          f"(thesis 27844 s / 1286 s = {27844 / 1286:.1f}); wall {wall:.1f} s; arrived {res.reached.tolist()}")
+    variants = (("printed cost", {}), ("visibility cost-to-go (beyond the thesis)", {"cost_to_go": "visibility"}))
+    for label, extra in variants:
+        cfg = RhcConfig.table_4_1(max_time=args.ex2_time, time_limit=0.5, stall_time=None, **extra)
+        t0 = time.perf_counter()
+        res = plan_receding(example_2(), cfg)
+        wall = time.perf_counter() - t0
+        st = res.solve_times
+        flown = float(np.nanmax(res.flight_time))
+        print(f"  {label}: steps {len(st)}: solve time p50 {np.median(st) * 1e3:.1f} ms, "
+              f"p95 {np.percentile(st, 95) * 1e3:.1f} ms, max {st.max():.3f} s (thesis max 5473 s); "
+              f"statuses {res.counts()}")
+        print(f"    total computation {st.sum():.1f} s for {flown:.0f} s of flight: {st.sum() / flown:.4f} s per flight "
+              f"second (thesis 27844 s / 1286 s = {27844 / 1286:.1f}, ratio {27844 / 1286 / (st.sum() / flown):.0f}x); "
+              f"wall {wall:.1f} s; arrived {res.reached.tolist()}")
     print(f"load average at the end: {os.getloadavg()[0]:.2f}")
 
 

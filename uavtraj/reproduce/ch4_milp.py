@@ -267,7 +267,7 @@ def ex_4_11(profile: str) -> Result:
     sc = example_2()
     res = plan_receding(sc, cfg)
     # beyond the thesis: the same run with the visibility-graph cost-to-go, long enough to arrive
-    ctg_cfg = replace(cfg, cost_to_go="visibility", max_time=1500.0)
+    ctg_cfg = replace(cfg, cost_to_go="visibility", max_time=EX2_MAX_TIME)
     ctg = plan_receding(sc, ctg_cfg)
     rows = _ex2_rows(sc, res, "printed cost", "") + _ex2_rows(sc, ctg, "cost-to-go", " (cost-to-go)")
     data = _rhc_data(res)
@@ -370,8 +370,8 @@ def _long_loiters(a: dict[str, np.ndarray]) -> str:
         return "Every arriving UAV arrives within 1500 s."
     ft = a["flight_time"][late]
     return (f"{int(late.sum())} scenarios arrive only after such a loiter, in {ft.min():.0f}-{ft.max():.0f} s of flight "
-            "(over 1500 s); an earlier version of this target stopped a UAV after 400 s without getting closer to the "
-            "goal and counted them as failures.")
+            "(over 1500 s); a rule that stopped a UAV after 400 s without getting closer to the goal would count them "
+            "as failures.")
 
 
 @register("ex-4.12", "Dynamic boundaries: 100 random scenarios and three UAVs (4.12, figs. 4.18-4.21)", page="milp",
@@ -382,7 +382,9 @@ def ex_4_12(profile: str) -> Result:
     n, dt = (5, 5.0) if quick else (100, 1.0)
     seed = 0
     limit = 0.2 if quick else EX12_TIME_LIMIT
-    mv_cfg = RhcConfig.table_4_2(dt=5.0, horizon=5, max_time=300.0 if quick else EX12_MAX_TIME, stall_time=None,
+    # three loitering UAVs make hard MILPs (rescue and time-limit steps, so the run depends on the machine's load):
+    # 2000 s, which is also what the cost-to-go needs
+    mv_cfg = RhcConfig.table_4_2(dt=5.0, horizon=5, max_time=300.0 if quick else 2000.0, stall_time=None,
                                  time_limit=limit)
     # the two three-UAV runs are the longest tasks: first into the pool, the random scenarios fill in around them
     tasks: list[tuple] = [("three", mv_cfg), ("three", replace(mv_cfg, cost_to_go="visibility"))]
@@ -404,7 +406,8 @@ def ex_4_12(profile: str) -> Result:
                      "flight_time": float(mv.flight_time[k]), "path_length_km": float(mv.path_length()[k])})
     rows.append({"case": "three UAVs", "min_pair_distance_km": float(np.nanmin(D)),
                  "max_penetration_km": max(s.violation for s in mv.steps), "step_time_max": float(mv.solve_times.max()),
-                 "compute_time": float(mv.solve_times.sum()), "flight_time": float(np.nanmax(mv.flight_time))})
+                 "compute_time": float(mv.solve_times.sum()), "flight_time": float(np.nanmax(mv.flight_time)),
+                 "rescue_steps": mv.counts()["rescue"], "time_limit_steps": mv.counts()["time_limit"]})
     # beyond the thesis: the same with the visibility-graph cost-to-go
     for k, v in enumerate(sc.vehicles):
         rows.append({"case": f"three UAVs (cost-to-go), {v.name}", "variant": "cost-to-go",
