@@ -137,3 +137,22 @@ def test_turn_rate_as_lateral_acceleration():
     v = Vehicle((0, 0, 0), (1, 0, 0), speed=150.0, turn_rate_max=0.04, a_max=10.0)
     assert turn_accel_limit(v) == pytest.approx(6.0)
     assert turn_accel_limit(Vehicle((0, 0, 0), (1, 0, 0), a_max=7.0)) == 7.0
+
+
+def test_close_approach_is_reported_only_inside_the_collision_distance():
+    import types
+
+    from uavtraj.reproduce.ch4_milp import _close_approach
+
+    t = np.arange(5.0)
+    a = np.column_stack([t, np.zeros(5)])
+    for gap, expect in ((0.6, "0.60 km"), (1.2, None)):
+        b = np.column_stack([t[::-1], np.full(5, gap)])          # head-on, gap km apart at the crossing
+        res = types.SimpleNamespace(positions=np.stack([a, b]), active=np.ones((2, 5), bool), t=t,
+                                    step_status=np.array(["optimal", "rescue", "rescue", "optimal"], dtype=object),
+                                    config=RhcConfig(horizon=5, dt=1.0))
+        out = _close_approach(res, 1.0)
+        if expect is None:
+            assert out is None
+        else:   # closest at t = 2 (x = 2 for both), reached by steps 0 and 1, of which step 1 was a rescue
+            assert expect in out and "t = 2 s" in out and "1 of the 20 steps" in out

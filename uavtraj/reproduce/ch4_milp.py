@@ -248,6 +248,30 @@ def _min_flying(res: RhcResult) -> float | None:
     return float(d.min()) if d.size else None
 
 
+def _close_approach(res: RhcResult, d_col: float) -> str | None:
+    """A sentence when two flying UAVs came closer than ``d_col`` [km] (Euclidean), with the rescues before it."""
+    P, A = res.positions, res.active
+    best = (np.inf, 0, 0, 0)
+    for i in range(P.shape[0]):
+        for j in range(i + 1, P.shape[0]):
+            d = np.where(A[i] & A[j], np.hypot(*(P[i] - P[j]).T), np.inf)
+            k = int(np.argmin(d))
+            if d[k] < best[0]:
+                best = (float(d[k]), i, j, k)
+    dmin, i, j, k = best
+    if not dmin < d_col:
+        return None
+    st = res.step_status
+    before = int(np.count_nonzero(st[max(0, k - 20):k] == "rescue"))
+    return (f"The closest approach of two flying UAVs is {dmin:.2f} km (UAV{i + 1} and UAV{j + 1} at t = "
+            f"{res.t[k]:.0f} s), inside the {d_col:g} km collision distance; {before} of the 20 steps before it flew "
+            "the safe rescue, which flies the rest of an earlier joint plan and then loiter turns that are not checked "
+            "against the other UAVs; and a plan of the limited horizon can end on a collision course that the next "
+            "plan cannot leave within the acceleration limit (the infeasibility of 4.10.2). The soft collision "
+            "constraint (4.4.11) is then violated rather than the step failing; loiter patterns checked against the "
+            "other UAVs (7.4) would rule this out.")
+
+
 def _compute_until(res: RhcResult, k: int) -> float:
     """Computation time [s] spent until vehicle ``k`` arrived (or the end)."""
     t_end = res.arrival_time[k] if res.reached[k] else np.inf
@@ -311,6 +335,9 @@ def ex_4_11(profile: str) -> Result:
         "radars at (100, 100), (50, 45) and (50, 155) touch corner to corner, so the west side is one wall from "
         "y = 17.5 to 182.5 km and the graph routes UAV1 south and UAV2, UAV3 north round it. "
         f"Arrival: {arrived} (thesis 1,286, 1,216 and 856 s).")
+    close = _close_approach(res, cfg.d_col[0])
+    if close:
+        notes.append(close)
     notes.append("The thesis' trajectories (fig. 4.9) are not printed as numbers; they are compared as behaviour "
                  "(who arrives, how fast the planning is), not digit by digit.")
     if quick:
@@ -460,6 +487,9 @@ def ex_4_12(profile: str) -> Result:
                  "1-norm aimed at the first corner of the shortest path in the visibility graph of the known SAMs' "
                  "boxes (as in ex-4.11; the dynamic boxes keep their line of sight to the goal): " + arrived +
                  f", deepest penetration of a radar range {max(s.violation for s in ctg.steps):.2f} km.")
+    close = _close_approach(mv, 1.0)
+    if close:
+        notes.append("Three UAVs with dynamic boundaries: " + close[0].lower() + close[1:])
     if quick:
         notes.insert(0, "Quick profile: 5 scenarios with 5 s steps and 0.2 s per step, three UAVs for 300 s only "
                         "(the full profile: 100 scenarios, 1 s steps, 1.5 s per step).")
