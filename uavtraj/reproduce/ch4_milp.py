@@ -240,16 +240,11 @@ def _ex2_rows(sc: Any, res: RhcResult, variant: str, suffix: str) -> list[dict[s
     return rows
 
 
-def _min_flying(res: RhcResult) -> float | None:
-    """Smallest distance [km] between two UAVs while both fly (an arrived UAV waits at its goal)."""
-    P, A = res.positions, res.active
-    d = [np.hypot(*(P[i] - P[j]).T)[A[i] & A[j]] for i in range(P.shape[0]) for j in range(i + 1, P.shape[0])]
-    d = np.concatenate(d) if d else np.zeros(0)
-    return float(d.min()) if d.size else None
+def _closest_flying(res: RhcResult) -> tuple[float, int, int, int]:
+    """Closest approach of two UAVs while both fly: distance [km], the pair and the sample index.
 
-
-def _close_approach(res: RhcResult, d_col: float) -> str | None:
-    """A sentence when two flying UAVs came closer than ``d_col`` [km] (Euclidean), with the rescues before it."""
+    An arrived UAV waits at its goal and does not count; ``(inf, 0, 0, 0)`` when no two fly together.
+    """
     P, A = res.positions, res.active
     best = (np.inf, 0, 0, 0)
     for i in range(P.shape[0]):
@@ -258,7 +253,18 @@ def _close_approach(res: RhcResult, d_col: float) -> str | None:
             k = int(np.argmin(d))
             if d[k] < best[0]:
                 best = (float(d[k]), i, j, k)
-    dmin, i, j, k = best
+    return best
+
+
+def _min_flying(res: RhcResult) -> float | None:
+    """Smallest distance [km] between two UAVs while both fly (an arrived UAV waits at its goal)."""
+    d = _closest_flying(res)[0]
+    return d if np.isfinite(d) else None
+
+
+def _close_approach(res: RhcResult, d_col: float) -> str | None:
+    """A sentence when two flying UAVs came closer than ``d_col`` [km] (Euclidean), with the rescues before it."""
+    dmin, i, j, k = _closest_flying(res)
     if not dmin < d_col:
         return None
     st = res.step_status
