@@ -69,8 +69,9 @@ def probabilistic_pa(scenario: Scenario, profile: str) -> Plan:
 
 
 #: M4: the receding-horizon MILP with dynamic boundaries of 4.12 (Table 4.2: T = 5 x 1 s,
-#: 1.5 s per step); the quick profile steps 2 s.
-_M4 = {"boundaries": "dynamic", "horizon": 5, "time_limit": 1.5, "max_time": 3000.0, "stall_time": 400.0}
+#: 1.5 s per step); the quick profile steps 2 s.  As in the thesis (and ex-4.12) a UAV that
+#: loiters at a wall is not stopped for lack of progress: it flies until it arrives or 4000 s.
+_M4 = {"boundaries": "dynamic", "horizon": 5, "time_limit": 1.5, "max_time": 4000.0, "stall_time": None}
 
 
 @register_method("M4", "MILP receding horizon", config=_M4, code=("uavtraj.milp",))
