@@ -278,6 +278,12 @@ def _close_approach(res: RhcResult, d_col: float) -> str | None:
             "other UAVs (7.4) would rule this out.")
 
 
+def _arrivals(sc: Any, res: RhcResult) -> str:
+    """``"UAV1 754 s, UAV2 not arrived, ..."``: each vehicle's arrival time or that it did not arrive."""
+    return ", ".join(f"{v.name} {res.flight_time[k]:.0f} s" if res.reached[k] else f"{v.name} not arrived"
+                     for k, v in enumerate(sc.vehicles))
+
+
 def _compute_until(res: RhcResult, k: int) -> float:
     """Computation time [s] spent until vehicle ``k`` arrived (or the end)."""
     t_end = res.arrival_time[k] if res.reached[k] else np.inf
@@ -331,8 +337,7 @@ def ex_4_11(profile: str) -> Result:
             "the behaviour that section 4.12 gives as the reason for its dynamic boundaries; final_distance_km is "
             "where each UAV is when the run ends. What let the thesis' UAVs of 4.11 get round within 1,286 s is not "
             "printed (target state s_f, tie-breaking, solver tolerances).")
-    arrived = ", ".join(f"{v.name} {ctg.flight_time[k]:.0f} s" if ctg.reached[k] else f"{v.name} not arrived"
-                        for k, v in enumerate(sc.vehicles))
+    arrived = _arrivals(sc, ctg)
     notes.append(
         "Beyond the thesis, rows '(cost-to-go)': the same planner with the terminal 1-norm aimed not at the goal but at "
         "the first corner of the shortest path to the goal in the visibility graph of the enlarged boxes (inflated by "
@@ -477,8 +482,7 @@ def ex_4_12(profile: str) -> Result:
         "samples at 2 km altitude.",
         "The multi-vehicle rows plan the three UAVs of Example 2 jointly with dynamic boundaries, 5 x 5 s (4.12).",
     ]
-    mv_arrived = ", ".join(f"{v.name} {mv.flight_time[k]:.0f} s" if mv.reached[k] else f"{v.name} not arrived"
-                           for k, v in enumerate(sc.vehicles))
+    mv_arrived = _arrivals(sc, mv)
     notes.append("With dynamic boundaries the three UAVs of Example 2 meet in front of the 25 km radar at (100, 100), "
                  "which lies on the 1-norm's preferred line y = 100 km to the goal, and loiter along its west wall"
                  + (" until the turning boxes let them slide past: " if bool(np.all(mv.reached)) else "; ")
@@ -487,8 +491,7 @@ def ex_4_12(profile: str) -> Result:
                  "of fixed boxes; its flight times for this run are not printed. Loitering three UAVs at minimum "
                  f"speed make hard MILPs: {mv.counts()['time_limit']} steps used their incumbent at the "
                  f"{mv_cfg.time_limit:g} s limit and {mv.counts()['rescue']} flew the safe rescue.")
-    arrived = ", ".join(f"{v.name} {ctg.flight_time[k]:.0f} s" if ctg.reached[k] else f"{v.name} not arrived"
-                        for k, v in enumerate(sc.vehicles))
+    arrived = _arrivals(sc, ctg)
     notes.append("Beyond the thesis, rows '(cost-to-go)': the three UAVs with dynamic boundaries and the terminal "
                  "1-norm aimed at the first corner of the shortest path in the visibility graph of the known SAMs' "
                  "boxes (as in ex-4.11; the dynamic boxes keep their line of sight to the goal): " + arrived +
