@@ -496,7 +496,7 @@ def ex_4_12(profile: str) -> Result:
                  "1-norm aimed at the first corner of the shortest path in the visibility graph of the known SAMs' "
                  "boxes (as in ex-4.11; the dynamic boxes keep their line of sight to the goal): " + arrived +
                  f", deepest penetration of a radar range {max(s.violation for s in ctg.steps):.2f} km.")
-    close = _close_approach(mv, 1.0)
+    close = _close_approach(mv, mv_cfg.d_col[0])
     if close:
         notes.append("Three UAVs with dynamic boundaries: " + close[0].lower() + close[1:])
     if quick:
