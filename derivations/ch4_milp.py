@@ -11,7 +11,10 @@ r"""Chapter 4's MILP formulation: point mass, polygons, soft boxes, collisions, 
 * 4.7.20 — :math:`K_{pi}` where the capability :math:`K_{pw}` is meant (enumeration);
 * 4.12.34-4.12.36 — the line-of-sight box: lines at distance :math:`R` from the radar,
   two parallel and two perpendicular to the line of sight (symbolic);
-* 4.12.37 — the printed reward weights every softness variable by :math:`w_1 + w_2`.
+* 4.12.37 — the printed reward weights every softness variable by :math:`w_1 + w_2`;
+* 4.11 — Example 2's printed cost (4.8.29) over 10 s has a basin 37.5 km deep round the
+  UAVs' way (:func:`uavtraj.milp.one_norm_basin`), which the printed arrivals would have
+  had to climb out of against the cost.
 """
 
 from __future__ import annotations
@@ -23,8 +26,9 @@ import numpy as np
 import sympy as sp
 
 from ._claims import Claim, equal_to, holds, verdicts
+from ._core import Verdict
 
-__all__ = ["claims", "check", "zoh_matrices", "polygon_vertex_radius"]
+__all__ = ["claims", "check", "example_2_basin", "zoh_matrices", "polygon_vertex_radius"]
 
 dt, tau = sp.symbols("Delta_t tau", positive=True)
 vmax = sp.Symbol("v_max", positive=True)
@@ -289,6 +293,65 @@ def claims() -> tuple[Claim, ...]:
     )
 
 
+def example_2_basin() -> dict:
+    """The 1-norm basin Example 2's UAVs descend into (4.11), in km: floor, pass, depth, look-ahead.
+
+    The boxes are the radars' squares enlarged by 10 % (4.10.3), the cost the 1-norm to the
+    goal (4.8.29), the look-ahead ``v_max T`` with ``T = 10 s`` and ``v_max = 300 m/s``
+    (Table 4.1); the floor is the west face of the (100, 100) box, where every UAV of our
+    runs ends.
+    """
+    from uavtraj.milp import example_2, one_norm_basin, threat_rects
+
+    sc = example_2()
+    rects = threat_rects(sc, 1.1)
+    goal = sc.vehicles[0].goal[:2]
+    b = one_norm_basin([72.5, 100.0], goal, rects)
+    closed = one_norm_basin([72.5, 100.0], goal, rects, closed=True)
+    starts = [abs(v.start[0] - goal[0]) + abs(v.start[1] - goal[1]) for v in sc.vehicles]
+    return {"floor": b.floor, "pass": b.level, "depth": b.depth, "pass_closed": closed.level,
+            "passes": b.passes.tolist(), "look_ahead": 300.0 * 10.0 / 1000.0, "starts": starts}
+
+
+def _example_2_verdict() -> Verdict:
+    """4.11: the printed cost and horizon cannot bring Example 2's UAVs to the goal by descent."""
+    e = example_2_basin()
+    deep = e["depth"] > 3.0 * e["look_ahead"] and min(e["starts"]) > e["pass"]
+    detail = (
+        "Example 2 with the printed cost: each plan minimises the 1-norm to the goal, phi = |x - x_f| + |y - y_f| "
+        f"(4.8.29), over T = 10 s, so it sees v_max T = {e['look_ahead']:g} km ahead. Among the boxes of 4.11 "
+        "(enlarged by 10 %) phi has a basin west of the (100, 100) radar, open to the UAVs' side: its floor is "
+        f"phi = {e['floor']:g} km on the box's west face at y = 100 km, and every free path from it to the goal rises "
+        f"to phi = {e['pass']:g} km or more (passes at "
+        + " and ".join(f"({x:g}, {y:g})" for x, y in e["passes"])
+        + f" km, through the zero-width seams where the boxes touch; {e['pass_closed']:g} km if the seams are closed), "
+        f"a depth of {e['depth']:g} km, {e['depth'] / e['look_ahead']:g} times the look-ahead "
+        "(uavtraj.milp.one_norm_basin on a 0.25 km grid; the floor and passes also by hand in "
+        "tests/test_milp_basin.py). The UAVs start at phi = "
+        + ", ".join(f"{x:g}" for x in e["starts"])
+        + " km, above the pass, and the descent of phi takes them below it. The printed arrivals (856-1,286 s, "
+        "fig. 4.9) need each UAV to rise that far against the printed cost, which never rewards a climb; only the "
+        "slide along a wall that the minimum speed forces (a U-turn at 100 m/s takes 31 s, three plans) carries a "
+        "UAV uphill, and only by chance towards a pass (ex-4.11 measures it: the rows 'UAV1'-'UAV3' and "
+        "'UAV1 (alone)', each step of the latter solved to its gap).")
+    if not deep:
+        return Verdict("4.11 (Example 2, fig. 4.9)", "mismatch", detail + " The basin is not deeper than three "
+                       "look-aheads, so the argument does not hold.", topic="ch4_milp")
+    return Verdict(
+        "4.11 (Example 2, fig. 4.9)", "erratum",
+        detail + " Consequence: the printed cost, weights (Table 4.1: q = p = [1, 1, 1, 1]) and horizon do not "
+        "explain fig. 4.9 and its arrival times; the text says the other parameters 'are tuned to get the desired "
+        "response', and what was tuned is not printed. Our correction, beyond the thesis: "
+        "RhcConfig(cost_to_go='visibility'), the shortest-path cost-to-go of Bellingham, Richards & How (2002), "
+        "which has no basins; with it all three UAVs arrive (ex-4.11, rows '(cost-to-go)').",
+        printed=r"J_p = \sum_i |s_{pi} - s_{pf}|_1\ (4.8.29),\ T = 10\,\mathrm{s}:"
+                r"\ \text{UAVs arrive in } 856\text{-}1286\,\mathrm{s}",
+        derived=(rf"\varphi = |x-x_f|+|y-y_f|:\ \text{{basin floor }} {e['floor']:g}\,\mathrm{{km}},\ "
+                 rf"\text{{pass }} {e['pass']:g}\,\mathrm{{km}},\ \text{{depth }} {e['depth']:g}\,\mathrm{{km}}"
+                 rf" \gg v_{{max}} T = {e['look_ahead']:g}\,\mathrm{{km}}"),
+        topic="ch4_milp")
+
+
 def check():
-    """Verdicts of chapter 4's formulation."""
-    return verdicts(claims())
+    """Verdicts of chapter 4's formulation, and the basin that holds Example 2's UAVs (4.11)."""
+    return verdicts(claims()) + [_example_2_verdict()]

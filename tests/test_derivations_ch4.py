@@ -20,15 +20,24 @@ def _status():
 def test_chapter_4_verdicts_are_what_we_found():
     assert _status() == {"4.2.2": "confirmed", "4.5.12 / 4.5.15": "confirmed", "4.3.6": "erratum",
                          "4.4.10": "erratum", "4.7.20": "erratum", "4.12.34-4.12.36": "confirmed",
-                         "4.12.37": "erratum"}
+                         "4.12.37": "erratum", "4.11 (Example 2, fig. 4.9)": "erratum"}
 
 
 def test_chapter_4_appears_on_the_errata_page():
     import derivations
 
     md = derivations.errata_markdown(derivations.all_verdicts())
-    for eq in ("4.3.6", "4.4.10", "4.7.20", "4.12.37"):
+    for eq in ("4.3.6", "4.4.10", "4.7.20", "4.12.37", "4.11 (Example 2, fig. 4.9)"):
         assert eq in md
+
+
+def test_example_2_basin_is_the_hand_computed_one():
+    # by hand (tests/test_milp_basin.py): floor 97.5 km at (72.5, 100), passes (97.5, 37.5) and
+    # (97.5, 162.5) at 135 km; look-ahead 300 m/s x 10 s; starts |x0 - 170| + |y0 - 100|
+    e = c4.example_2_basin()
+    assert (e["floor"], e["pass"], e["depth"], e["look_ahead"]) == pytest.approx((97.5, 135.0, 37.5, 3.0), abs=1e-9)
+    assert sorted(map(tuple, e["passes"])) == [(97.5, 37.5), (97.5, 162.5)]
+    assert e["starts"] == pytest.approx([250.0, 180.0, 240.0])
 
 
 def test_library_step_is_the_exact_zero_order_hold():

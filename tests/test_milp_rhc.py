@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from uavtraj.errors import ScenarioError
-from uavtraj.milp import RecedingHorizonPlanner, RhcConfig, plan_receding, turn_accel_limit
+from uavtraj.milp import RecedingHorizonPlanner, RhcConfig, plan_receding, threat_rects, turn_accel_limit
 from uavtraj.milp.model import polygon_directions
 from uavtraj.scenario import Area, Scenario, Threat, Vehicle
 
@@ -156,3 +156,53 @@ def test_close_approach_is_reported_only_inside_the_collision_distance():
             assert out is None
         else:   # closest at t = 2 (x = 2 for both), reached by steps 0 and 1, of which step 1 was a rescue
             assert expect in out and "t = 2 s" in out and "1 of the 20 steps" in out
+
+
+def test_basin_note_names_the_example_2_pocket_and_the_climb_still_needed():
+    import types
+
+    from uavtraj.milp.examples import example_2
+    from uavtraj.reproduce.ch4_milp import _basin_data, _basin_note, _held
+
+    sc = example_2()
+    rects = threat_rects(sc, 1.1)
+    # UAV1 and UAV2 end in the pocket, at phi = 100 and 120 km (pass 135: climbs 35 and 15 km); UAV3 at
+    # (160, 100), phi = 10, in no basin
+    ends = np.array([[72.5, 102.5], [60.0, 110.0], [160.0, 100.0]])
+    n = 3
+    P = np.stack([np.linspace(np.array(v.start[:2]), e, n) for v, e in zip(sc.vehicles, ends)])
+    res = types.SimpleNamespace(positions=P, reached=np.array([False, False, False]), t=np.array([0.0, 100.0, 200.0]))
+    basins, held = _held(sc, res, rects)
+    assert held == [0, 1]
+    note = _basin_note(sc, res, basins, held, rects, 3.0, 10.0)
+    assert "floor is phi = 97.5 km at (72.5, 100.0)" in note
+    assert "phi = 135.0 km" in note and "a depth of 37.5 km, 12.5 times the 3 km" in note
+    assert "UAV1 35.0 km, UAV2 15.0 km" in note and "UAV3" not in note.split("needed is")[1].split(".")[0]
+    assert "U-turn at the minimum speed takes 31 s" in note    # pi * 100 m/s / 10 m/s^2
+    d = _basin_data(basins, held)
+    assert d["basin_level"] == 135.0 and d["basin_mask"].shape == (len(d["basin_xs"]), len(d["basin_ys"]))
+
+
+def test_basin_figure_shades_the_basin_and_marks_floor_and_passes():
+    import types
+
+    from uavtraj.milp.examples import example_2
+    from uavtraj.plotting.ch4 import fig_4_9_basin
+    from uavtraj.reproduce.ch4_milp import _basin_data, _held
+
+    sc = example_2()
+    rects = threat_rects(sc, 1.1)
+    P = np.stack([np.linspace(np.array(v.start[:2]), [72.5, 100.0], 3) for v in sc.vehicles])
+    res = types.SimpleNamespace(positions=P, reached=np.zeros(3, bool), t=np.arange(3.0))
+    data = {"positions": P, "active": np.ones((3, 2), bool), "goal": np.array([170.0, 100.0]), "box_scale": 1.1,
+            "centres": np.array([t.position[:2] for t in sc.threats]), "ranges": np.array([t.range for t in sc.threats]),
+            **_basin_data(*_held(sc, res, rects))}
+    fig, ax = fig_4_9_basin(types.SimpleNamespace(data=data))
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert "floor, phi = 97.5 km" in labels and "pass, phi = 135.0 km" in labels
+    passes = [ln for ln in ax.get_lines() if ln.get_label().startswith("pass")][0]
+    assert sorted(zip(passes.get_xdata(), passes.get_ydata())) == [(97.5, 37.5), (97.5, 162.5)]
+    assert len(ax.collections) >= 2          # the shaded basin and the dashed pass contour
+    del data["basin_mask"]                   # no basin: a message instead of a map
+    fig, ax = fig_4_9_basin(types.SimpleNamespace(data=data))
+    assert "nothing holds them" in ax.texts[0].get_text()

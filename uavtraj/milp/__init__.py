@@ -5,10 +5,13 @@
   boxes (4.10-4.11) or line-of-sight dynamic boundaries (4.12), with the safe rescue of 7.4;
 * :class:`TrajectoryProblem` — the model itself (constraint families in
   :mod:`uavtraj.milp.constraints`), solved by HiGHS' MILP solver or by the disjunctive
-  branch and bound of :mod:`uavtraj.milp.disjunctive`.
+  branch and bound of :mod:`uavtraj.milp.disjunctive`;
+* :func:`one_norm_basin` — how far the printed 1-norm cost must rise before a UAV can
+  leave a pocket among boxes (why Example 2's look-ahead is trapped).
 """
 
 from ._highs import SolveOutcome, SolverOptions, SparseMilp, solve
+from .basin import Basin, one_norm_basin
 from .examples import example_1, example_2
 from .fixed import (FixedHorizonConfig, FixedHorizonPlan, MinimumHorizon, Mission, compare_formulations,
                     minimum_horizon, plan_fixed_horizon, threat_rects)
@@ -17,6 +20,7 @@ from .problem import ProblemSolution, TrajectoryProblem
 from .rhc import RecedingHorizonPlanner, RhcConfig, RhcResult, StepRecord, plan_receding, turn_accel_limit
 
 __all__ = [
+    "Basin",
     "Disjunction",
     "FixedHorizonConfig",
     "FixedHorizonPlan",
@@ -36,6 +40,7 @@ __all__ = [
     "example_1",
     "example_2",
     "minimum_horizon",
+    "one_norm_basin",
     "plan_fixed_horizon",
     "plan_receding",
     "solve",

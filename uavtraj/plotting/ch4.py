@@ -14,7 +14,8 @@ import numpy as np
 from ._common import fig_ax
 
 __all__ = ["fig_4_1", "fig_4_2", "fig_4_3", "fig_4_4", "fig_4_5", "fig_4_6", "fig_4_7", "fig_4_9",
-           "fig_4_9_cost_to_go", "fig_4_10", "fig_4_11", "fig_4_12", "fig_4_13", "fig_4_14", "fig_4_15", "fig_4_16",
+           "fig_4_9_cost_to_go", "fig_4_9_basin", "fig_4_10", "fig_4_11", "fig_4_12", "fig_4_13", "fig_4_14",
+           "fig_4_15", "fig_4_16",
            "fig_4_18", "fig_4_19", "fig_4_20", "fig_4_20_cost_to_go", "fig_4_21", "fig_4_distances"]
 
 _COLORS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple")
@@ -173,6 +174,41 @@ def fig_4_9_cost_to_go(result: Any = None, ax: Any = None):
         return _missing(ax, "ctg_positions", (6.2, 5.6))
     return _rhc_map(r, ax, boxes_scale=float(r.data["box_scale"]), prefix="ctg_",
                     title="Example 2: receding horizon with a visibility-graph cost-to-go")
+
+
+def fig_4_9_basin(result: Any = None, ax: Any = None):
+    """Example 2 with the printed cost: the 1-norm basin that holds the UAVs (beyond the thesis).
+
+    Shaded: the basin (:func:`uavtraj.milp.one_norm_basin`) of the deepest-held UAV's last
+    position; dashed: the contour ``phi = `` pass level; crosses: the passes; the UAVs' paths.
+    """
+    r = _result(result, "ex-4.11")
+    d = r.data
+    if "basin_mask" not in d:
+        fig, ax = fig_ax(ax, figsize=(6.2, 5.6))
+        ax.text(0.5, 0.5, "every UAV arrived or is in no basin: nothing holds them", ha="center", va="center",
+                transform=ax.transAxes, fontsize=9)
+        ax.set_axis_off()
+        return fig, ax
+    own = ax is None
+    fig, ax = _rhc_map(r, ax, boxes_scale=float(d["box_scale"]),
+                       title="Example 2, printed cost: the basin of the 1-norm that holds the UAVs")
+    if own:   # room for the legend on the right
+        fig.set_size_inches(8.0, 5.6)
+    xs, ys, mask = np.asarray(d["basin_xs"]), np.asarray(d["basin_ys"]), np.asarray(d["basin_mask"])
+    ax.contourf(xs, ys, mask.T.astype(float), levels=[0.5, 1.5], colors=["tab:cyan"], alpha=0.25)
+    g = np.asarray(d["goal"])
+    X, Y = np.meshgrid(np.linspace(0, 200, 401), np.linspace(0, 200, 401))
+    ax.contour(X, Y, np.abs(X - g[0]) + np.abs(Y - g[1]), levels=[float(d["basin_level"])], colors="0.2",
+               linestyles="--", linewidths=0.8)
+    fx, fy = np.asarray(d["basin_floor_point"])
+    ax.plot(fx, fy, "v", color="black", ms=7, label=f"floor, phi = {float(d['basin_floor']):.1f} km")
+    P = np.asarray(d["basin_passes"]).reshape(-1, 2)
+    if len(P):
+        ax.plot(P[:, 0], P[:, 1], "X", color="black", ms=8, ls="none",
+                label=f"pass, phi = {float(d['basin_level']):.1f} km")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    return fig, ax
 
 
 def _two_panels(ax: Any, figsize: tuple[float, float]):

@@ -14,9 +14,10 @@ from typing import Any
 
 import numpy as np
 
+from ..milp.basin import one_norm_basin
 from ..milp.examples import example_1, example_2
 from ..milp.fixed import FixedHorizonConfig, compare_formulations, minimum_horizon, plan_fixed_horizon, threat_rects
-from ..milp.rhc import RhcConfig, RhcResult, plan_receding
+from ..milp.rhc import RhcConfig, RhcResult, plan_receding, turn_accel_limit
 from ..plotting import ch4 as plots
 from ..risk import overall_risk
 from ..scenario import random_scenarios
@@ -36,6 +37,9 @@ EX2_MAX_STEP_THESIS = 5473.0
 EX2_COST_THESIS = 1.1899e13
 #: Example 2 is flown for this long [s]: the thesis' slowest UAV (UAV1) took 1286 s.
 EX2_MAX_TIME = 1500.0
+#: Per-step limit [s] of UAV1 flown alone (ex-4.11): long enough that every step reaches its gap
+#: (the longest took 9.2 s in a 1500 s run), as the thesis' CPLEX had no limit.
+EX2_ALONE_TIME_LIMIT = 20.0
 
 #: 4.12: success rate of the 100 random scenarios and the per-step limit [s].
 EX12_SUCCESS_THESIS = 0.99
@@ -214,16 +218,35 @@ def _rhc_data(res: RhcResult, prefix: str = "") -> dict[str, Any]:
     }
 
 
-def _ex2_rows(sc: Any, res: RhcResult, variant: str, suffix: str) -> list[dict[str, Any]]:
-    """Per-UAV rows and the summary row of an Example 2 run; ``vehicle`` gets ``suffix``."""
+def _basin_columns(p: np.ndarray, goal: Any, rects: np.ndarray) -> dict[str, Any]:
+    """Where a UAV ended, in the landscape of the printed 1-norm (:func:`uavtraj.milp.one_norm_basin`).
+
+    ``climb_km``: how far the 1-norm must rise from there before the goal can be reached;
+    ``basin_floor_km``, ``basin_pass_km``: the floor and pass level of its basin (None when it is in none).
+    """
+    b = one_norm_basin(p, goal[:2], rects)
+    inside = b.climb > 0.0
+    return {"climb_km": b.climb, "basin_floor_km": b.floor if inside else None,
+            "basin_pass_km": b.level if inside and np.isfinite(b.level) else None}
+
+
+def _ex2_rows(sc: Any, res: RhcResult, variant: str, suffix: str, rects: np.ndarray,
+              look_ahead: float) -> list[dict[str, Any]]:
+    """Per-UAV rows and the summary row of an Example 2 run; ``vehicle`` gets ``suffix``.
+
+    ``rects`` are the planning boxes [km] and ``look_ahead`` the distance a plan can fly
+    (``v_max N dt``) [km], for the basin columns.
+    """
     rows: list[dict[str, Any]] = []
     for k, v in enumerate(sc.vehicles):
         ft, ct = EX2_THESIS[v.name]
+        end = res.positions[k, -1]
         rows.append({"vehicle": v.name + suffix, "variant": variant, "reached": bool(res.reached[k]),
                      "flight_time": float(res.flight_time[k]), "flight_time_thesis": ft,
                      "compute_time": _compute_until(res, k), "compute_time_thesis": ct,
                      "path_length_km": float(res.path_length()[k]),
-                     "final_distance_km": float(np.hypot(*(res.positions[k, -1] - np.asarray(v.goal[:2]))))})
+                     "final_distance_km": float(np.hypot(*(end - np.asarray(v.goal[:2])))),
+                     **_basin_columns(end, v.goal, rects), "look_ahead_km": look_ahead})
     st = res.solve_times
     D = _pair_distances(res)
     total = float(st.sum())
@@ -278,10 +301,85 @@ def _close_approach(res: RhcResult, d_col: float) -> str | None:
             "other UAVs (7.4) would rule this out.")
 
 
+def _held(sc: Any, res: RhcResult, rects: np.ndarray) -> tuple[list[Any], list[int]]:
+    """The 1-norm basin of each UAV's last position, and the UAVs that did not arrive and end in one."""
+    ends = [one_norm_basin(res.positions[k, -1], v.goal[:2], rects) for k, v in enumerate(sc.vehicles)]
+    return ends, [k for k, b in enumerate(ends) if b.climb > 0.0 and not res.reached[k]]
+
+
+def _basin_data(ends: list[Any], held: list[int]) -> dict[str, Any]:
+    """Figure data of the deepest basin a UAV is held in (every second grid node)."""
+    b = ends[max(held, key=lambda k: ends[k].depth)]
+    return {"basin_xs": b.xs[::2], "basin_ys": b.ys[::2], "basin_mask": b.mask[::2, ::2],
+            "basin_floor_point": b.floor_point, "basin_floor": b.floor, "basin_level": b.level,
+            "basin_passes": b.passes}
+
+
+def _basin_note(sc: Any, res: RhcResult, ends: list[Any], held: list[int], rects: np.ndarray, look_ahead: float,
+                horizon_s: float) -> str:
+    """A sentence on the 1-norm basin that holds the UAVs ``held`` (from :func:`_held`).
+
+    ``look_ahead`` [km] is ``v_max N dt``, ``horizon_s`` [s] is ``N dt``.
+    """
+    goal = np.asarray(sc.vehicles[0].goal[:2])
+    b = ends[max(held, key=lambda k: ends[k].depth)]
+    closed = one_norm_basin(b.floor_point, goal, rects, closed=True)
+    seam = (f"through the zero-width seams where boxes touch; {closed.level:.1f} km with the seams closed"
+            if closed.level > b.level + 1.0 else "the same with the boxes' boundaries closed")
+    at = " and ".join(f"({x:.1f}, {y:.1f})" for x, y in b.passes)
+    v = sc.vehicles[0]
+    uturn = np.pi * v.v_min / turn_accel_limit(v)   # half a circle of radius v^2 / a at v_min [s]
+    who = ", ".join(f"{sc.vehicles[k].name} {ends[k].climb:.1f} km" for k in held)
+    start = [float(np.abs(np.asarray(v.start[:2]) - goal).sum()) for v in sc.vehicles]
+    below = [np.flatnonzero(np.abs(res.positions[k] - goal).sum(axis=1) < b.level) for k in held]
+    entry = [float(res.t[ix[0]]) for ix in below if ix.size]
+    when = f"by t = {min(entry):.0f}-{max(entry):.0f} s" if entry else "during the run"
+    return (f"Why the printed cost holds them (uavtraj.milp.one_norm_basin, on a 0.25 km grid): they end in a basin "
+            f"of the 1-norm phi = |x - x_f| + |y - y_f| whose floor is phi = {b.floor:.1f} km at "
+            f"({b.floor_point[0]:.1f}, {b.floor_point[1]:.1f}) km. Every free path from it to the goal rises to "
+            f"phi = {b.level:.1f} km or more (the pass{' at ' + at + ' km' if at else ''}, {seam}): a depth of "
+            f"{b.depth:.1f} km, {b.depth / look_ahead:.1f} times the {look_ahead:g} km a {horizon_s:g} s plan can fly. From where they end, the climb still "
+            f"needed is {who}. The cost never rewards a climb; but a U-turn at the minimum speed takes {uturn:.0f} s, "
+            f"longer than a plan, so a UAV that meets a wall slides along it, uphill if need be, until a corner turns "
+            "it, and bounces round the basin; only a slide that happens to run on down a channel carries it towards "
+            "a pass. The UAVs start at "
+            f"phi = {min(start):.0f}-{max(start):.0f} km, above the pass, and descend below it {when}; the "
+            "thesis' arrivals (856-1,286 s) need a climb of this depth against the "
+            "printed cost, which the printed formulation does not explain (see the errata).")
+
+
 def _arrivals(sc: Any, res: RhcResult) -> str:
     """``"UAV1 754 s, UAV2 not arrived, ..."``: each vehicle's arrival time or that it did not arrive."""
     return ", ".join(f"{v.name} {res.flight_time[k]:.0f} s" if res.reached[k] else f"{v.name} not arrived"
                      for k, v in enumerate(sc.vehicles))
+
+
+def _ex2_task(task: tuple) -> RhcResult:
+    """One run of ex-4.11: ``("fleet", config)``, the three UAVs, or ``("alone", config)``, UAV1 alone."""
+    kind, cfg = task
+    return plan_receding(example_2(), cfg, vehicles=[0] if kind == "alone" else None)
+
+
+def _alone_row(sc: Any, res: RhcResult, rects: np.ndarray) -> dict[str, Any]:
+    """The row of UAV1 flown alone: arrival, how each step ended, and the range of phi once in the basin."""
+    v = sc.vehicles[0]
+    goal = np.asarray(v.goal[:2])
+    n = int(np.count_nonzero(res.active[0])) + 1
+    phi = np.abs(res.positions[0, :n] - goal).sum(axis=1)
+    start = one_norm_basin(v.start[:2], goal, rects)
+    level = one_norm_basin(res.positions[0, -1], goal, rects).level
+    inside = np.flatnonzero(phi < level) if np.isfinite(level) else np.array([], dtype=int)
+    c = res.counts()
+    return {"vehicle": v.name + " (alone)", "variant": "printed cost, alone, each step to its gap",
+            "reached": bool(res.reached[0]), "flight_time": float(res.flight_time[0]),
+            "final_distance_km": float(np.hypot(*(res.positions[0, -1] - goal))),
+            **_basin_columns(res.positions[0, -1], v.goal, rects),
+            "steps": len(res.steps), "optimal_steps": c["optimal"], "time_limit_steps": c["time_limit"],
+            "rescue_steps": c["rescue"], "step_time_max": float(res.solve_times.max()),
+            "compute_time": float(res.solve_times.sum()), "start_phi_km": start.start_level,
+            "basin_entry_time": float(res.t[inside[0]]) if inside.size else None,
+            "phi_min_in_basin_km": float(phi[inside[0]:].min()) if inside.size else None,
+            "phi_max_in_basin_km": float(phi[inside[0]:].max()) if inside.size else None}
 
 
 def _compute_until(res: RhcResult, k: int) -> float:
@@ -293,7 +391,7 @@ def _compute_until(res: RhcResult, k: int) -> float:
 @register("ex-4.11", "Example 2: receding-horizon MILP for three UAVs (4.11, figs. 4.9-4.16)", page="milp",
           figures=[plots.fig_4_9, plots.fig_4_10, plots.fig_4_11, plots.fig_4_12, plots.fig_4_13, plots.fig_4_14,
                    plots.fig_4_15,
-                   plots.fig_4_16, plots.fig_4_distances, plots.fig_4_9_cost_to_go])
+                   plots.fig_4_16, plots.fig_4_distances, plots.fig_4_9_cost_to_go, plots.fig_4_9_basin])
 def ex_4_11(profile: str) -> Result:
     quick = profile == "quick"
     if quick:
@@ -301,11 +399,16 @@ def ex_4_11(profile: str) -> Result:
     else:   # 1500 s: the thesis' slowest UAV took 1286 s
         cfg = RhcConfig.table_4_1(max_time=EX2_MAX_TIME, time_limit=0.5, stall_time=None)
     sc = example_2()
-    res = plan_receding(sc, cfg)
-    # beyond the thesis: the same run with the visibility-graph cost-to-go, long enough to arrive
+    # beyond the thesis: the same run with the visibility-graph cost-to-go, long enough to arrive; and
+    # UAV1 alone with the printed cost, every step given time to reach its gap (no other UAV, no rescue)
     ctg_cfg = replace(cfg, cost_to_go="visibility", max_time=EX2_MAX_TIME)
-    ctg = plan_receding(sc, ctg_cfg)
-    rows = _ex2_rows(sc, res, "printed cost", "") + _ex2_rows(sc, ctg, "cost-to-go", " (cost-to-go)")
+    alone_cfg = replace(cfg, time_limit=EX2_ALONE_TIME_LIMIT)
+    res, alone, ctg = _pmap(_ex2_task, [("fleet", cfg), ("alone", alone_cfg), ("fleet", ctg_cfg)], _workers())
+    rects = threat_rects(sc, cfg.box_scale)
+    look = max(v.v_max for v in sc.vehicles) * cfg.horizon * cfg.dt / 1000.0   # [km] a plan can fly
+    rows = (_ex2_rows(sc, res, "printed cost", "", rects, look)
+            + _ex2_rows(sc, ctg, "cost-to-go", " (cost-to-go)", rects, look)
+            + [_alone_row(sc, alone, rects)])
     data = _rhc_data(res)
     data.update(_rhc_data(ctg, prefix="ctg_"))
     data["ctg_aims"] = ctg.aims
@@ -335,8 +438,20 @@ def ex_4_11(profile: str) -> Result:
             "look-ahead never sees the way round. They loiter there at minimum speed, which is also where the MILPs are "
             "hard (600 minimum-speed binaries), and work along the wall only slowly, turning off it again and again — "
             "the behaviour that section 4.12 gives as the reason for its dynamic boundaries; final_distance_km is "
-            "where each UAV is when the run ends. What let the thesis' UAVs of 4.11 get round within 1,286 s is not "
-            "printed (target state s_f, tie-breaking, solver tolerances).")
+            "where each UAV is when the run ends.")
+        ends, held = _held(sc, res, rects)
+        if held:
+            notes.append(_basin_note(sc, res, ends, held, rects, look, cfg.horizon * cfg.dt))
+            data.update(_basin_data(ends, held))
+        a = rows[-1]
+        if not a["reached"] and a["basin_entry_time"] is not None:
+            notes.append(
+                f"Row 'UAV1 (alone)': UAV1 flown alone with the printed cost, each step given up to "
+                f"{alone_cfg.time_limit:g} s: {a['optimal_steps']} of {a['steps']} steps reached their gap (the "
+                f"longest took {a['step_time_max']:.2g} s; {a['rescue_steps']} rescues). It does not arrive within "
+                f"{alone_cfg.max_time:g} s either: from t = {a['basin_entry_time']:.0f} s, when it enters the basin, "
+                f"its phi stays between {a['phi_min_in_basin_km']:.1f} and {a['phi_max_in_basin_km']:.1f} km. The "
+                "trap is not the time limit, the rescue or the other UAVs.")
     arrived = _arrivals(sc, ctg)
     notes.append(
         "Beyond the thesis, rows '(cost-to-go)': the same planner with the terminal 1-norm aimed not at the goal but at "

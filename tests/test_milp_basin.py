@@ -1,0 +1,127 @@
+"""1-norm basins among boxes (uavtraj.milp.basin): hand-computed passes and a second method."""
+
+from __future__ import annotations
+
+import heapq
+
+import numpy as np
+import pytest
+
+from uavtraj.errors import ScenarioError
+from uavtraj.milp.basin import one_norm_basin
+from uavtraj.milp.examples import example_2
+from uavtraj.milp.fixed import threat_rects
+
+
+def _example_2_boxes() -> tuple[np.ndarray, np.ndarray]:
+    sc = example_2()
+    return threat_rects(sc, 1.1), np.array(sc.vehicles[0].goal[:2])
+
+
+def test_example_2_west_pocket_by_hand():
+    # Boxes +10 % (4.10.3): (50,45) -> [22.5,77.5]x[17.5,72.5], (100,100) -> [72.5,127.5]^2,
+    # (125,65) -> [97.5,152.5]x[37.5,92.5], goal (170,100).  The pocket's floor is the west face of
+    # the (100,100) box at y = 100: phi = 97.5.  The way out: down the face to (72.5,72.5) (125), along
+    # the seam y = 72.5 where the (50,45) and (100,100) boxes touch, down the channel 77.5 < x < 97.5
+    # to the corner (97.5,37.5) of the (125,65) box: phi = 72.5 + 62.5 = 135 (north is the mirror).
+    R, g = _example_2_boxes()
+    b = one_norm_basin([60.0, 110.0], g, R)
+    assert b.start_level == pytest.approx(120.0, abs=1e-9)
+    assert b.floor == pytest.approx(97.5, abs=1e-9)
+    assert b.floor_point.tolist() == pytest.approx([72.5, 100.0], abs=1e-9)
+    assert b.level == pytest.approx(135.0, abs=1e-9)
+    assert b.depth == pytest.approx(37.5, abs=1e-9)
+    assert b.climb == pytest.approx(15.0, abs=1e-9)
+    assert sorted(map(tuple, b.passes.tolist())) == [(97.5, 37.5), (97.5, 162.5)]
+    assert b.mask[tuple(np.round((b.floor_point - [b.xs[0], b.ys[0]]) / 0.25).astype(int))]
+
+
+def test_example_2_with_closed_boundaries_the_pass_is_round_the_west_corners():
+    # No seams: round (22.5,17.5) or (22.5,182.5), phi = 147.5 + 82.5 = 230; the grid's free nodes
+    # keep one spacing off the boundaries, which costs at most 2 * 0.25 km.
+    R, g = _example_2_boxes()
+    b = one_norm_basin([72.5, 100.0], g, R, closed=True)
+    assert b.level == pytest.approx(230.0, abs=0.5 + 1e-9)
+    assert b.floor == pytest.approx(97.5, abs=0.25 + 1e-9)
+
+
+def test_a_point_above_the_pass_is_in_no_basin():
+    # UAV2's start (10,120): phi = 160 + 20 = 180 > 135, the pass of the pocket it flies into.
+    R, g = _example_2_boxes()
+    b = one_norm_basin([10.0, 120.0], g, R)
+    assert b.start_level == pytest.approx(180.0)
+    assert b.climb == 0.0 and b.depth == 0.0
+
+
+def test_a_seam_between_touching_boxes_is_passable_unless_closed():
+    # Two boxes that touch along the segment y = 5, 0 <= x <= 10: a UAV west of them can follow
+    # the seam, as the MILP's >= constraints allow; with closed boundaries it must go round.
+    rects = [[0.0, 10.0, 0.0, 5.0], [0.0, 10.0, 5.0, 10.0]]
+    open_ = one_norm_basin([-2.0, 5.0], [12.0, 5.0], rects, resolution=0.5)
+    closed = one_norm_basin([-2.0, 5.0], [12.0, 5.0], rects, resolution=0.5, closed=True)
+    assert open_.level == pytest.approx(14.0)   # straight along y = 5: phi only falls
+    assert open_.climb == 0.0
+    # round a corner: (0,0) is 12 + 5 = 17 from the goal; the closed grid keeps 0.5 km off the walls
+    assert closed.level == pytest.approx(17.0 + 1.0, abs=1e-9)
+    assert closed.floor == pytest.approx(12.0 + 0.5, abs=1e-9)
+
+
+def test_an_enclosed_goal_has_no_pass():
+    ring = [[0.0, 10.0, 0.0, 2.0], [0.0, 10.0, 8.0, 10.0], [0.0, 2.0, 0.0, 10.0], [8.0, 10.0, 0.0, 10.0]]
+    b = one_norm_basin([-5.0, 5.0], [5.0, 5.0], ring, resolution=0.5, closed=True)
+    assert b.level == float("inf")
+
+
+def _bottleneck_by_dijkstra(free: np.ndarray, phi: np.ndarray, a: tuple, b: tuple) -> float:
+    """Minimax phi over 4-connected free grid paths from a to b (a second method)."""
+    best = np.full(phi.shape, np.inf)
+    best[a] = phi[a]
+    heap = [(phi[a], a)]
+    while heap:
+        c, (i, j) = heapq.heappop(heap)
+        if (i, j) == b:
+            return float(c)
+        if c > best[i, j]:
+            continue
+        for di, dj in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+            k = (i + di, j + dj)
+            if 0 <= k[0] < phi.shape[0] and 0 <= k[1] < phi.shape[1] and free[k]:
+                v = max(c, phi[k])
+                if v < best[k]:
+                    best[k] = v
+                    heapq.heappush(heap, (v, k))
+    return float("inf")
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_the_pass_level_agrees_with_a_bottleneck_dijkstra(seed):
+    rng = np.random.default_rng(seed)
+    lo = rng.integers(0, 16, size=(6, 2))
+    size = rng.integers(2, 7, size=(6, 2))
+    rects = np.column_stack([lo[:, 0], lo[:, 0] + size[:, 0], lo[:, 1], lo[:, 1] + size[:, 1]]).astype(float)
+    p, g = np.array([-1.0, 10.0]), np.array([23.0, 10.0])
+    b = one_norm_basin(p, g, rects, resolution=1.0, margin=2.0)
+    # the same grid, blocked strictly inside the boxes, searched by Dijkstra with max instead of +
+    xs, ys = np.arange(-3.0, 26.0), np.arange(-2.0, 25.0)
+    X, Y = np.meshgrid(xs, ys, indexing="ij")
+    free = np.ones(X.shape, dtype=bool)
+    for a, bb, c, d in rects:
+        free &= ~((X > a) & (X < bb) & (Y > c) & (Y < d))
+    phi = np.abs(X - g[0]) + np.abs(Y - g[1])
+    ia = (int(p[0] - xs[0]), int(p[1] - ys[0]))
+    ib = (int(g[0] - xs[0]), int(g[1] - ys[0]))
+    assert free[ia] and free[ib]
+    assert b.level == pytest.approx(_bottleneck_by_dijkstra(free, phi, ia, ib), abs=1e-9)
+
+
+@pytest.mark.parametrize("kw", [{"resolution": 0.0}, {"resolution": -1.0}, {"resolution": float("nan")}])
+def test_bad_resolution_is_rejected(kw):
+    with pytest.raises(ScenarioError):
+        one_norm_basin([0.0, 0.0], [1.0, 1.0], [], **kw)
+
+
+def test_bad_points_are_rejected():
+    with pytest.raises(ScenarioError):
+        one_norm_basin([0.0, np.nan], [1.0, 1.0], [])
+    with pytest.raises(ScenarioError):
+        one_norm_basin([0.0, 0.0, 0.0], [1.0, 1.0], [])

@@ -1,0 +1,211 @@
+r"""Basins of the 1-norm cost: where a short look-ahead is trapped (beyond the thesis).
+
+The receding horizon of 4.10 minimises the 1-norm ``phi(p) = |x - x_f| + |y - y_f|`` to
+the goal over a plan of ``N dt`` seconds (4.8.29).  Among boxes, ``phi`` has local minima
+in the free space: a UAV that has slid down into one can reach the goal only along a path
+on which ``phi`` rises above its value at the minimum.  The lowest such rise is a
+*mountain pass* problem:
+
+* the **pass level** from a point ``p`` is the smallest ``c`` such that ``p`` and the goal
+  lie in one connected component of the free set ``{phi <= c}``: the min over free paths
+  of the max of ``phi`` along the path;
+* the **basin** of ``p`` is its component of the free set ``{phi < pass level}``; its
+  **floor** is the minimum of ``phi`` over the basin, and the basin's **depth** is pass
+  level minus floor: how far the cost must rise before a UAV at the floor can get out.
+
+A plan sees at most ``v_max N dt`` (3 km in Example 2) ahead, and a plan that climbs
+costs more than one that turns back, so a basin much deeper than the look-ahead holds a
+receding-horizon UAV that is driven by the 1-norm alone; the visibility-graph cost-to-go
+(:mod:`uavtraj.milp.costtogo`) has no such basins.
+
+Free space is sampled on a grid of spacing ``resolution`` aligned with the origin, so box
+edges on multiples of it lie on grid nodes.  A node is blocked only when it is *strictly*
+inside a box, as in the MILP, whose constraints (4.3.4-4.3.7) hold on a box's boundary:
+two boxes that touch along a segment leave a seam of zero width that a plan may follow
+(``closed=True`` blocks the boundaries too).  Moves are along the axes, where ``phi`` is
+linear, so the grid values are exact for grid paths; gaps narrower than ``resolution``
+between boxes may be missed (the pass level is then an upper bound).  The grid spans the
+boxes, point and goal with a margin: outside it, clamping a path back to the grid's edge
+lowers ``phi``, so no path around the outside has a lower pass.
+
+Units: km throughout.
+
+Examples
+--------
+Three boxes that form a notch open to the west, ``x < 8``, ``4 < y < 6``, with the goal
+east of it: the floor is the notch's back wall, 7 km from the goal; the way out climbs
+to the corner at (0, 0) or (0, 10), 20 km from the goal.
+
+>>> rects = [[0.0, 10.0, 0.0, 4.0], [0.0, 10.0, 6.0, 10.0], [8.0, 10.0, 3.0, 7.0]]
+>>> b = one_norm_basin([7.0, 5.0], [15.0, 5.0], rects, resolution=0.5)
+>>> float(b.floor), float(b.level), float(b.depth)
+(7.0, 20.0, 13.0)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from ..errors import ScenarioError
+from .costtogo import push_outside
+
+__all__ = ["Basin", "one_norm_basin"]
+
+
+@dataclass(frozen=True)
+class Basin:
+    """The 1-norm basin of a point among boxes (see the module text).
+
+    Attributes
+    ----------
+    point : ndarray (2,)
+        The point, moved out of any box it was in [km].
+    start_level : float
+        ``phi`` at the free grid node nearest the point [km] (``phi`` at the point to
+        within the grid spacing).
+    level : float
+        Pass level: the least possible maximum of ``phi`` on a free path to the goal [km]
+        (inf when no free path exists).
+    floor : float
+        Minimum of ``phi`` over the basin [km] (``start_level`` when the point is not
+        below the pass).
+    floor_point : ndarray (2,)
+        Where the floor is [km].
+    passes : ndarray (k, 2)
+        Grid nodes at the pass level next to both the basin and the goal's side [km]
+        (empty when the point is in no basin, or on level ties the grid cannot split).
+    xs, ys : ndarray, optional
+        Grid coordinates [km] of ``mask``.
+    mask : ndarray (len(xs), len(ys)) of bool, optional
+        The basin's grid nodes (None when the point is in no basin).
+    """
+
+    point: np.ndarray
+    start_level: float
+    level: float
+    floor: float
+    floor_point: np.ndarray
+    passes: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+    xs: np.ndarray | None = field(default=None, repr=False)
+    ys: np.ndarray | None = field(default=None, repr=False)
+    mask: np.ndarray | None = field(default=None, repr=False)
+
+    @property
+    def depth(self) -> float:
+        """Pass level minus floor [km]: the rise in ``phi`` needed to leave the basin's floor."""
+        return float(self.level - self.floor)
+
+    @property
+    def climb(self) -> float:
+        """Pass level minus ``start_level`` [km], at least 0: the rise needed from the point itself."""
+        return float(max(self.level - self.start_level, 0.0))
+
+
+def _label(mask: np.ndarray) -> np.ndarray:
+    from scipy import ndimage
+
+    lab, _ = ndimage.label(mask)   # 4-connectivity: moves along the axes only
+    return lab
+
+
+def one_norm_basin(point: Any, goal: Any, rects: Any, *, resolution: float = 0.25, closed: bool = False,
+                   margin: float | None = None) -> Basin:
+    """Pass level, floor and depth of the 1-norm basin of ``point`` (see the module text).
+
+    Parameters
+    ----------
+    point, goal : array_like (2,)
+        Positions [km]; a point inside a box is first moved to its nearest side.
+    rects : array_like (B, 4)
+        Boxes ``[xmin, xmax, ymin, ymax]`` [km].
+    resolution : float
+        Grid spacing [km].
+    closed : bool
+        Block the boxes' boundaries too (no zero-width seams).
+    margin : float, optional
+        Free band around the boxes, point and goal [km] (default ``4 * resolution``).
+
+    Returns
+    -------
+    Basin
+
+    Raises
+    ------
+    ScenarioError
+        For a spacing that is not positive, a grid over 25 million nodes, or points that
+        are not two finite coordinates.
+    """
+    if not (isinstance(resolution, (int, float)) and np.isfinite(resolution) and resolution > 0):
+        raise ScenarioError(f"must be a spacing > 0 [km], got {resolution!r}", "resolution")
+    p = np.asarray(point, dtype=float).reshape(-1)
+    g = np.asarray(goal, dtype=float).reshape(-1)
+    for name, v in (("point", p), ("goal", g)):
+        if v.shape != (2,) or not np.all(np.isfinite(v)):
+            raise ScenarioError(f"must be two finite coordinates [km], got {v.tolist()!r}", name)
+    R = np.asarray(rects, dtype=float).reshape(-1, 4)
+    p, g = push_outside(p, R), push_outside(g, R)
+    h = float(resolution)
+    pad = 4.0 * h if margin is None else float(margin)
+    pts = np.vstack([R[:, [0, 2]], R[:, [1, 3]], p, g]) if R.size else np.vstack([p, g])
+    lo = np.floor((pts.min(axis=0) - pad) / h) * h
+    hi = np.ceil((pts.max(axis=0) + pad) / h) * h
+    n = np.round((hi - lo) / h).astype(int) + 1
+    if n[0] * n[1] > 25_000_000:
+        raise ScenarioError(f"a grid of {n[0]} x {n[1]} nodes is too fine; raise it", "resolution")
+    xs, ys = lo[0] + h * np.arange(n[0]), lo[1] + h * np.arange(n[1])
+    X, Y = np.meshgrid(xs, ys, indexing="ij")
+    tol = 1e-9 * max(1.0, float(np.abs(pts).max()))
+    free = np.ones(X.shape, dtype=bool)
+    for a, b, c, d in R:
+        if closed:
+            inside = (X >= a - tol) & (X <= b + tol) & (Y >= c - tol) & (Y <= d + tol)
+        else:
+            inside = (X > a + tol) & (X < b - tol) & (Y > c + tol) & (Y < d - tol)
+        free &= ~inside
+    phi = np.abs(X - g[0]) + np.abs(Y - g[1])
+
+    def node(q: np.ndarray) -> tuple[int, int]:
+        dist = np.where(free, np.hypot(X - q[0], Y - q[1]), np.inf)
+        k = np.unravel_index(int(np.argmin(dist)), X.shape)
+        return int(k[0]), int(k[1])
+
+    ip, ig = node(p), node(g)
+    start = float(phi[ip])   # on the grid, like the pass level, so that a point above the pass climbs 0
+
+    def joined(c: float) -> bool:
+        lab = _label(free & (phi <= c))
+        return bool(lab[ip] != 0 and lab[ip] == lab[ig])
+
+    levels = np.unique(phi[free])
+    if not joined(float(levels[-1])):
+        return Basin(p, start, float("inf"), start, p.copy())
+    lo_i, hi_i = 0, len(levels) - 1   # joined(levels[hi_i]) holds; find the least such level
+    while lo_i < hi_i:
+        mid = (lo_i + hi_i) // 2
+        if joined(float(levels[mid])):
+            hi_i = mid
+        else:
+            lo_i = mid + 1
+    level = float(levels[hi_i])
+    if phi[ip] >= level:   # the point is not below the pass: no basin holds it
+        return Basin(p, start, level, start, p.copy())
+    lab = _label(free & (phi < level))
+    basin = lab == lab[ip]
+    k = np.unravel_index(int(np.argmin(np.where(basin, phi, np.inf))), X.shape)
+    return Basin(p, start, level, float(phi[k]), np.array([X[k], Y[k]]),
+                 _passes(lab, lab[ip], lab[ig], free & (phi == level), X, Y), xs, ys, basin)
+
+
+def _passes(lab: np.ndarray, inner: int, outer: int, at_level: np.ndarray, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
+    """Nodes of ``at_level`` with a 4-neighbour labelled ``inner`` and one labelled ``outer`` [km]."""
+    if outer == 0 or outer == inner:
+        return np.zeros((0, 2))
+    pad = np.pad(lab, 1)
+    nbrs = [pad[2:, 1:-1], pad[:-2, 1:-1], pad[1:-1, 2:], pad[1:-1, :-2]]
+    near_in = np.any([n == inner for n in nbrs], axis=0)
+    near_out = np.any([n == outer for n in nbrs], axis=0)
+    sel = at_level & near_in & near_out
+    return np.column_stack([X[sel], Y[sel]])
