@@ -329,8 +329,8 @@ def _example_2_verdict() -> Verdict:
         "(uavtraj.milp.one_norm_basin on a 0.25 km grid; the floor and passes also by hand in "
         "tests/test_milp_basin.py). The UAVs start at phi = "
         + ", ".join(f"{x:g}" for x in e["starts"])
-        + " km, above the pass, and the descent of phi takes them below it. The printed arrivals (856-1,286 s, "
-        "fig. 4.9) need each UAV to rise that far against the printed cost, which never rewards a climb; only the "
+        + " km, above the pass, and the descent of phi takes them below it. Printed form fails: the printed "
+        "arrivals (856-1,286 s, fig. 4.9) need each UAV to rise that far against the printed cost, which never rewards a climb; only the "
         "slide along a wall that the minimum speed forces (a U-turn at 100 m/s takes 31 s, three plans) carries a "
         "UAV uphill, and only by chance towards a pass (ex-4.11 measures it: the rows 'UAV1'-'UAV3' and "
         "'UAV1 (alone)', each step of the latter solved to its gap).")
@@ -339,14 +339,15 @@ def _example_2_verdict() -> Verdict:
                        "look-aheads, so the argument does not hold.", topic="ch4_milp")
     return Verdict(
         "4.11 (Example 2, fig. 4.9)", "erratum",
-        detail + " Consequence: the printed cost, weights (Table 4.1: q = p = [1, 1, 1, 1]) and horizon do not "
-        "explain fig. 4.9 and its arrival times; the text says the other parameters 'are tuned to get the desired "
-        "response', and what was tuned is not printed. Our correction, beyond the thesis: "
-        "RhcConfig(cost_to_go='visibility'), the shortest-path cost-to-go of Bellingham, Richards & How (2002), "
-        "which has no basins; with it all three UAVs arrive (ex-4.11, rows '(cost-to-go)').",
-        printed=r"J_p = \sum_i |s_{pi} - s_{pf}|_1\ (4.8.29),\ T = 10\,\mathrm{s}:"
+        detail + " Corrected form: RhcConfig(cost_to_go='visibility'), beyond the thesis, the shortest-path "
+        "cost-to-go of Bellingham, Richards & How (2002), which has no basins; with it all three UAVs arrive "
+        "(ex-4.11, rows '(cost-to-go)'). Consequence: the printed cost, weights (Table 4.1: q = p = [1, 1, 1, 1]) "
+        "and horizon do not explain fig. 4.9 and its arrival times; the text says the other parameters 'are tuned "
+        "to get the desired response', and what was tuned is not printed. The thesis itself notes the loiter: its "
+        "dynamic boundaries (4.12) remove 'long time loitering of a UAV with the boundary' compared with fig. 4.9.",
+        printed=r"J_p = \sum_i \lVert s_{pi} - s_{pf} \rVert_1\ (4.8.29),\ T = 10\,\mathrm{s}:"
                 r"\ \text{UAVs arrive in } 856\text{-}1286\,\mathrm{s}",
-        derived=(rf"\varphi = |x-x_f|+|y-y_f|:\ \text{{basin floor }} {e['floor']:g}\,\mathrm{{km}},\ "
+        derived=(rf"\varphi = \lvert x-x_f \rvert + \lvert y-y_f \rvert:\ \text{{basin floor }} {e['floor']:g}\,\mathrm{{km}},\ "
                  rf"\text{{pass }} {e['pass']:g}\,\mathrm{{km}},\ \text{{depth }} {e['depth']:g}\,\mathrm{{km}}"
                  rf" \gg v_{{max}} T = {e['look_ahead']:g}\,\mathrm{{km}}"),
         topic="ch4_milp")
