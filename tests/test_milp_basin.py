@@ -125,3 +125,8 @@ def test_bad_points_are_rejected():
         one_norm_basin([0.0, np.nan], [1.0, 1.0], [])
     with pytest.raises(ScenarioError):
         one_norm_basin([0.0, 0.0, 0.0], [1.0, 1.0], [])
+
+
+def test_boxes_with_infinite_sides_are_rejected():
+    with pytest.raises(ScenarioError):
+        one_norm_basin([0.0, 0.0], [5.0, 5.0], [[1.0, np.inf, 1.0, 2.0]])

@@ -111,6 +111,60 @@ def _label(mask: np.ndarray) -> np.ndarray:
     return lab
 
 
+@dataclass
+class _Grid:
+    xs: np.ndarray
+    ys: np.ndarray
+    X: np.ndarray
+    Y: np.ndarray
+    free: np.ndarray
+    phi: np.ndarray
+
+    def node(self, q: np.ndarray) -> tuple[int, int]:
+        """The free node nearest ``q``."""
+        dist = np.where(self.free, np.hypot(self.X - q[0], self.Y - q[1]), np.inf)
+        k = np.unravel_index(int(np.argmin(dist)), self.X.shape)
+        return int(k[0]), int(k[1])
+
+    def at(self, k: tuple[int, int]) -> np.ndarray:
+        return np.array([self.X[k], self.Y[k]])
+
+
+def _checked(point: Any, goal: Any, rects: Any, resolution: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    if not (isinstance(resolution, (int, float)) and np.isfinite(resolution) and resolution > 0):
+        raise ScenarioError(f"must be a spacing > 0 [km], got {resolution!r}", "resolution")
+    p = np.asarray(point, dtype=float).reshape(-1)
+    g = np.asarray(goal, dtype=float).reshape(-1)
+    for name, v in (("point", p), ("goal", g)):
+        if v.shape != (2,) or not np.all(np.isfinite(v)):
+            raise ScenarioError(f"must be two finite coordinates [km], got {v.tolist()!r}", name)
+    R = np.asarray(rects, dtype=float).reshape(-1, 4)
+    if not np.all(np.isfinite(R)):
+        raise ScenarioError("box coordinates must be finite [km]", "rects")
+    return push_outside(p, R), push_outside(g, R), R
+
+
+def _grid(p: np.ndarray, g: np.ndarray, R: np.ndarray, h: float, closed: bool, margin: float | None) -> _Grid:
+    pad = 4.0 * h if margin is None else float(margin)
+    pts = np.vstack([R[:, [0, 2]], R[:, [1, 3]], p, g]) if R.size else np.vstack([p, g])
+    lo = np.floor((pts.min(axis=0) - pad) / h) * h
+    hi = np.ceil((pts.max(axis=0) + pad) / h) * h
+    n = np.round((hi - lo) / h).astype(int) + 1
+    if n[0] * n[1] > 25_000_000:
+        raise ScenarioError(f"a grid of {n[0]} x {n[1]} nodes is too fine; raise it", "resolution")
+    xs, ys = lo[0] + h * np.arange(n[0]), lo[1] + h * np.arange(n[1])
+    X, Y = np.meshgrid(xs, ys, indexing="ij")
+    tol = 1e-9 * max(1.0, float(np.abs(pts).max()))
+    free = np.ones(X.shape, dtype=bool)
+    for a, b, c, d in R:
+        if closed:
+            inside = (X >= a - tol) & (X <= b + tol) & (Y >= c - tol) & (Y <= d + tol)
+        else:
+            inside = (X > a + tol) & (X < b - tol) & (Y > c + tol) & (Y < d - tol)
+        free &= ~inside
+    return _Grid(xs, ys, X, Y, free, np.abs(X - g[0]) + np.abs(Y - g[1]))
+
+
 def one_norm_basin(point: Any, goal: Any, rects: Any, *, resolution: float = 0.25, closed: bool = False,
                    margin: float | None = None) -> Basin:
     """Pass level, floor and depth of the 1-norm basin of ``point`` (see the module text).
@@ -138,41 +192,14 @@ def one_norm_basin(point: Any, goal: Any, rects: Any, *, resolution: float = 0.2
         For a spacing that is not positive, a grid over 25 million nodes, or points that
         are not two finite coordinates.
     """
-    if not (isinstance(resolution, (int, float)) and np.isfinite(resolution) and resolution > 0):
-        raise ScenarioError(f"must be a spacing > 0 [km], got {resolution!r}", "resolution")
-    p = np.asarray(point, dtype=float).reshape(-1)
-    g = np.asarray(goal, dtype=float).reshape(-1)
-    for name, v in (("point", p), ("goal", g)):
-        if v.shape != (2,) or not np.all(np.isfinite(v)):
-            raise ScenarioError(f"must be two finite coordinates [km], got {v.tolist()!r}", name)
-    R = np.asarray(rects, dtype=float).reshape(-1, 4)
-    p, g = push_outside(p, R), push_outside(g, R)
-    h = float(resolution)
-    pad = 4.0 * h if margin is None else float(margin)
-    pts = np.vstack([R[:, [0, 2]], R[:, [1, 3]], p, g]) if R.size else np.vstack([p, g])
-    lo = np.floor((pts.min(axis=0) - pad) / h) * h
-    hi = np.ceil((pts.max(axis=0) + pad) / h) * h
-    n = np.round((hi - lo) / h).astype(int) + 1
-    if n[0] * n[1] > 25_000_000:
-        raise ScenarioError(f"a grid of {n[0]} x {n[1]} nodes is too fine; raise it", "resolution")
-    xs, ys = lo[0] + h * np.arange(n[0]), lo[1] + h * np.arange(n[1])
-    X, Y = np.meshgrid(xs, ys, indexing="ij")
-    tol = 1e-9 * max(1.0, float(np.abs(pts).max()))
-    free = np.ones(X.shape, dtype=bool)
-    for a, b, c, d in R:
-        if closed:
-            inside = (X >= a - tol) & (X <= b + tol) & (Y >= c - tol) & (Y <= d + tol)
-        else:
-            inside = (X > a + tol) & (X < b - tol) & (Y > c + tol) & (Y < d - tol)
-        free &= ~inside
-    phi = np.abs(X - g[0]) + np.abs(Y - g[1])
+    p, g, R = _checked(point, goal, rects, resolution)
+    G = _grid(p, g, R, float(resolution), closed, margin)
+    return _basin(G, G.node(p), G.node(g), p)
 
-    def node(q: np.ndarray) -> tuple[int, int]:
-        dist = np.where(free, np.hypot(X - q[0], Y - q[1]), np.inf)
-        k = np.unravel_index(int(np.argmin(dist)), X.shape)
-        return int(k[0]), int(k[1])
 
-    ip, ig = node(p), node(g)
+def _basin(G: _Grid, ip: tuple[int, int], ig: tuple[int, int], p: np.ndarray) -> Basin:
+    """The basin of node ``ip`` with the goal at node ``ig`` (``p``: the point it stands for)."""
+    free, phi = G.free, G.phi
     start = float(phi[ip])   # on the grid, like the pass level, so that a point above the pass climbs 0
 
     def joined(c: float) -> bool:
@@ -194,9 +221,9 @@ def one_norm_basin(point: Any, goal: Any, rects: Any, *, resolution: float = 0.2
         return Basin(p, start, level, start, p.copy())
     lab = _label(free & (phi < level))
     basin = lab == lab[ip]
-    k = np.unravel_index(int(np.argmin(np.where(basin, phi, np.inf))), X.shape)
-    return Basin(p, start, level, float(phi[k]), np.array([X[k], Y[k]]),
-                 _passes(lab, lab[ip], lab[ig], free & (phi == level), X, Y), xs, ys, basin)
+    k = np.unravel_index(int(np.argmin(np.where(basin, phi, np.inf))), phi.shape)
+    return Basin(p, start, level, float(phi[k]), G.at(k),
+                 _passes(lab, lab[ip], lab[ig], free & (phi == level), G.X, G.Y), G.xs, G.ys, basin)
 
 
 def _passes(lab: np.ndarray, inner: int, outer: int, at_level: np.ndarray, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
