@@ -206,3 +206,20 @@ def test_basin_figure_shades_the_basin_and_marks_floor_and_passes():
     del data["basin_mask"]                   # no basin: a message instead of a map
     fig, ax = fig_4_9_basin(types.SimpleNamespace(data=data))
     assert "nothing holds them" in ax.texts[0].get_text()
+
+
+def test_frozen_basin_note_for_the_dynamic_three_uav_case():
+    import types
+
+    from uavtraj.milp.examples import example_2
+    from uavtraj.reproduce.ch4_milp import _frozen_basin_note
+
+    # squares of half-width R: (100,100) -> [75,125]^2, (50,45) -> [25,75]x[20,70], (125,65) -> [100,150]x[40,90]:
+    # floor phi = 95 at (75,100); out through the 5 km gap y in (70,75) and down to the corner (100,40):
+    # phi = 70 + 60 = 130 (north: (100,160)); depth 35 km against 300 m/s x 25 s = 7.5 km
+    P = np.array([[[10.0, 10.0], [170.0, 100.0]], [[10.0, 120.0], [75.0, 110.0]], [[10.0, 180.0], [170.0, 100.0]]])
+    res = types.SimpleNamespace(positions=P, reached=np.array([True, False, True]))
+    note = _frozen_basin_note(example_2(), res, RhcConfig.table_4_2(dt=5.0, horizon=5))
+    assert "half-width R;" in note and "floor phi = 95.0 km at (75.0, 100.0)" in note
+    assert "phi = 130.0 km at (100.0, 40.0) and (100.0, 160.0) km" in note
+    assert "a depth of 35.0 km, 4.7 times the 7.5 km a 25 s plan" in note

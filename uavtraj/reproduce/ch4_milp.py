@@ -348,6 +348,28 @@ def _basin_note(sc: Any, res: RhcResult, ends: list[Any], held: list[int], rects
             "printed cost, which the printed formulation does not explain (see the errata).")
 
 
+def _frozen_basin_note(sc: Any, res: RhcResult, cfg: RhcConfig) -> str:
+    """The 1-norm basin of the dynamic boxes as they stand for a line of sight along x (Example 2's y = 100 km)."""
+    rects = threat_rects(sc, cfg.dynamic_scale)
+    goal = np.asarray(sc.vehicles[0].goal[:2])
+    ends = [one_norm_basin(res.positions[k, -1], goal, rects) for k in range(len(sc.vehicles)) if not res.reached[k]]
+    b = max(ends, key=lambda e: e.depth)
+    look = max(v.v_max for v in sc.vehicles) * cfg.horizon * cfg.dt / 1000.0
+    if b.depth <= 0.0:
+        return ("The UAVs that do not arrive end in no basin of the 1-norm among the boxes as they stand for a line "
+                "of sight along x.")
+    at = " and ".join(f"({x:.1f}, {y:.1f})" for x, y in b.passes)
+    half = "R" if cfg.dynamic_scale == 1.0 else f"{cfg.dynamic_scale:g} R"
+    return (f"On the line y = 100 km the line of sight runs along x and every dynamic box is the axis-aligned square "
+            f"of half-width {half}; among those squares the 1-norm has a basin like Example 2's "
+            f"(ex-4.11): floor phi = {b.floor:.1f} km at ({b.floor_point[0]:.1f}, {b.floor_point[1]:.1f}) km, pass "
+            f"phi = {b.level:.1f} km{' at ' + at + ' km' if at else ''}, a depth of {b.depth:.1f} km, "
+            f"{b.depth / look:.1f} times the {look:g} km a {cfg.horizon * cfg.dt:g} s plan can fly "
+            "(uavtraj.milp.one_norm_basin, boxes frozen as they stand there). The boxes turn as a UAV leaves the "
+            "line and the rewards make it slide along a wall; in our runs that lets the UAVs out only after long "
+            "loiters.")
+
+
 def _arrivals(sc: Any, res: RhcResult) -> str:
     """``"UAV1 754 s, UAV2 not arrived, ..."``: each vehicle's arrival time or that it did not arrive."""
     return ", ".join(f"{v.name} {res.flight_time[k]:.0f} s" if res.reached[k] else f"{v.name} not arrived"
@@ -606,6 +628,8 @@ def ex_4_12(profile: str) -> Result:
                  "of fixed boxes; its flight times for this run are not printed. Loitering three UAVs at minimum "
                  f"speed make hard MILPs: {mv.counts()['time_limit']} steps used their incumbent at the "
                  f"{mv_cfg.time_limit:g} s limit and {mv.counts()['rescue']} flew the safe rescue.")
+    if not bool(np.all(mv.reached)):
+        notes.append(_frozen_basin_note(sc, mv, mv_cfg))
     arrived = _arrivals(sc, ctg)
     notes.append("Beyond the thesis, rows '(cost-to-go)': the three UAVs with dynamic boundaries and the terminal "
                  "1-norm aimed at the first corner of the shortest path in the visibility graph of the known SAMs' "
