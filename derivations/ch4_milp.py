@@ -330,10 +330,10 @@ def _example_2_verdict() -> Verdict:
         "tests/test_milp_basin.py). The UAVs start at phi = "
         + ", ".join(f"{x:g}" for x in e["starts"])
         + " km, above the pass, and the descent of phi takes them below it. Printed form fails: the printed "
-        "arrivals (856-1,286 s, fig. 4.9) need each UAV to rise that far against the printed cost, which never rewards a climb; only the "
-        "slide along a wall that the minimum speed forces (a U-turn at 100 m/s takes 31 s, three plans) carries a "
-        "UAV uphill, and only by chance towards a pass (ex-4.11 measures it: the rows 'UAV1'-'UAV3' and "
-        "'UAV1 (alone)', each step of the latter solved to its gap).")
+        "arrivals (856-1,286 s, fig. 4.9) need each UAV to rise that far against the printed cost, which never "
+        "rewards a climb; only the slide along a wall that the minimum speed forces (a U-turn at 100 m/s takes "
+        "31 s, three plans) carries a UAV uphill, and only by chance towards a pass (ex-4.11 measures it: the "
+        "rows 'UAV1'-'UAV3' and 'UAV1 (alone)', each step of the latter solved to its gap).")
     if not deep:
         return Verdict("4.11 (Example 2, fig. 4.9)", "mismatch", detail + " The basin is not deeper than three "
                        "look-aheads, so the argument does not hold.", topic="ch4_milp")
@@ -347,7 +347,8 @@ def _example_2_verdict() -> Verdict:
         "dynamic boundaries (4.12) remove 'long time loitering of a UAV with the boundary' compared with fig. 4.9.",
         printed=r"J_p = \sum_i \lVert s_{pi} - s_{pf} \rVert_1\ (4.8.29),\ T = 10\,\mathrm{s}:"
                 r"\ \text{UAVs arrive in } 856\text{-}1286\,\mathrm{s}",
-        derived=(rf"\varphi = \lvert x-x_f \rvert + \lvert y-y_f \rvert:\ \text{{basin floor }} {e['floor']:g}\,\mathrm{{km}},\ "
+        derived=(r"\varphi = \lvert x-x_f \rvert + \lvert y-y_f \rvert:\ "
+                 rf"\text{{basin floor }} {e['floor']:g}\,\mathrm{{km}},\ "
                  rf"\text{{pass }} {e['pass']:g}\,\mathrm{{km}},\ \text{{depth }} {e['depth']:g}\,\mathrm{{km}}"
                  rf" \gg v_{{max}} T = {e['look_ahead']:g}\,\mathrm{{km}}"),
         topic="ch4_milp")

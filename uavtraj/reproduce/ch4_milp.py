@@ -327,10 +327,10 @@ def _basin_note(sc: Any, res: RhcResult, ends: list[Any], held: list[int], rects
     seam = (f"through the zero-width seams where boxes touch; {closed.level:.1f} km with the seams closed"
             if closed.level > b.level + 1.0 else "the same with the boxes' boundaries closed")
     at = " and ".join(f"({x:.1f}, {y:.1f})" for x, y in b.passes)
-    v = sc.vehicles[0]
-    uturn = np.pi * v.v_min / turn_accel_limit(v)   # half a circle of radius v^2 / a at v_min [s]
+    lead = sc.vehicles[0]
+    uturn = np.pi * lead.v_min / turn_accel_limit(lead)   # half a circle of radius v^2 / a at v_min [s]
     who = ", ".join(f"{sc.vehicles[k].name} {ends[k].climb:.1f} km" for k in held)
-    start = [float(np.abs(np.asarray(v.start[:2]) - goal).sum()) for v in sc.vehicles]
+    start = [float(np.abs(np.asarray(u.start[:2]) - goal).sum()) for u in sc.vehicles]
     below = [np.flatnonzero(np.abs(res.positions[k] - goal).sum(axis=1) < b.level) for k in held]
     entry = [float(res.t[ix[0]]) for ix in below if ix.size]
     when = f"by t = {min(entry):.0f}-{max(entry):.0f} s" if entry else "during the run"
@@ -338,11 +338,11 @@ def _basin_note(sc: Any, res: RhcResult, ends: list[Any], held: list[int], rects
             f"of the 1-norm phi = |x - x_f| + |y - y_f| whose floor is phi = {b.floor:.1f} km at "
             f"({b.floor_point[0]:.1f}, {b.floor_point[1]:.1f}) km. Every free path from it to the goal rises to "
             f"phi = {b.level:.1f} km or more (the pass{' at ' + at + ' km' if at else ''}, {seam}): a depth of "
-            f"{b.depth:.1f} km, {b.depth / look_ahead:.1f} times the {look_ahead:g} km a {horizon_s:g} s plan can fly. From where they end, the climb still "
-            f"needed is {who}. The cost never rewards a climb; but a U-turn at the minimum speed takes {uturn:.0f} s, "
-            f"longer than a plan, so a UAV that meets a wall slides along it, uphill if need be, until a corner turns "
-            "it, and bounces round the basin; only a slide that happens to run on down a channel carries it towards "
-            "a pass. The UAVs start at "
+            f"{b.depth:.1f} km, {b.depth / look_ahead:.1f} times the {look_ahead:g} km a {horizon_s:g} s plan can "
+            f"fly. From where they end, the climb still needed is {who}. The cost never rewards a climb; but a "
+            f"U-turn at the minimum speed takes {uturn:.0f} s, longer than a plan, so a UAV that meets a wall slides "
+            "along it, uphill if need be, until a corner turns it, and bounces round the basin; only a slide that "
+            "happens to run on down a channel carries it towards a pass. The UAVs start at "
             f"phi = {min(start):.0f}-{max(start):.0f} km, above the pass, and descend below it {when}; the "
             "thesis' arrivals (856-1,286 s) need a climb of this depth against the "
             "printed cost, which the printed formulation does not explain (see the errata).")
@@ -388,7 +388,6 @@ def _alone_row(sc: Any, res: RhcResult, rects: np.ndarray) -> dict[str, Any]:
     goal = np.asarray(v.goal[:2])
     n = int(np.count_nonzero(res.active[0])) + 1
     phi = np.abs(res.positions[0, :n] - goal).sum(axis=1)
-    start = one_norm_basin(v.start[:2], goal, rects)
     level = one_norm_basin(res.positions[0, -1], goal, rects).level
     inside = np.flatnonzero(phi < level) if np.isfinite(level) else np.array([], dtype=int)
     c = res.counts()
@@ -398,7 +397,8 @@ def _alone_row(sc: Any, res: RhcResult, rects: np.ndarray) -> dict[str, Any]:
             **_basin_columns(res.positions[0, -1], v.goal, rects),
             "steps": len(res.steps), "optimal_steps": c["optimal"], "time_limit_steps": c["time_limit"],
             "rescue_steps": c["rescue"], "step_time_max": float(res.solve_times.max()),
-            "compute_time": float(res.solve_times.sum()), "start_phi_km": start.start_level,
+            "compute_time": float(res.solve_times.sum()),
+            "start_phi_km": float(np.abs(np.asarray(v.start[:2]) - goal).sum()),
             "basin_entry_time": float(res.t[inside[0]]) if inside.size else None,
             "phi_min_in_basin_km": float(phi[inside[0]:].min()) if inside.size else None,
             "phi_max_in_basin_km": float(phi[inside[0]:].max()) if inside.size else None}
