@@ -162,7 +162,7 @@ def test_basin_note_names_the_example_2_pocket_and_the_climb_still_needed():
     import types
 
     from uavtraj.milp.examples import example_2
-    from uavtraj.reproduce.ch4_milp import _basin_data, _basin_note, _held
+    from uavtraj.reproduce.ch4_milp import _basin_data, _basin_note, _end_basins, _held
 
     sc = example_2()
     rects = threat_rects(sc, 1.1)
@@ -172,7 +172,8 @@ def test_basin_note_names_the_example_2_pocket_and_the_climb_still_needed():
     n = 3
     P = np.stack([np.linspace(np.array(v.start[:2]), e, n) for v, e in zip(sc.vehicles, ends)])
     res = types.SimpleNamespace(positions=P, reached=np.array([False, False, False]), t=np.array([0.0, 100.0, 200.0]))
-    basins, held = _held(sc, res, rects)
+    basins = _end_basins(sc, res, rects)
+    held = _held(res, basins)
     assert held == [0, 1]
     note = _basin_note(sc, res, basins, held, rects, 3.0, 10.0)
     assert "floor is phi = 97.5 km at (72.5, 100.0)" in note
@@ -188,15 +189,16 @@ def test_basin_figure_shades_the_basin_and_marks_floor_and_passes():
 
     from uavtraj.milp.examples import example_2
     from uavtraj.plotting.ch4 import fig_4_9_basin
-    from uavtraj.reproduce.ch4_milp import _basin_data, _held
+    from uavtraj.reproduce.ch4_milp import _basin_data, _end_basins, _held
 
     sc = example_2()
     rects = threat_rects(sc, 1.1)
     P = np.stack([np.linspace(np.array(v.start[:2]), [72.5, 100.0], 3) for v in sc.vehicles])
     res = types.SimpleNamespace(positions=P, reached=np.zeros(3, bool), t=np.arange(3.0))
+    ends = _end_basins(sc, res, rects)
     data = {"positions": P, "active": np.ones((3, 2), bool), "goal": np.array([170.0, 100.0]), "box_scale": 1.1,
             "centres": np.array([t.position[:2] for t in sc.threats]), "ranges": np.array([t.range for t in sc.threats]),
-            **_basin_data(*_held(sc, res, rects))}
+            **_basin_data(ends, _held(res, ends))}
     fig, ax = fig_4_9_basin(types.SimpleNamespace(data=data))
     labels = [t.get_text() for t in ax.get_legend().get_texts()]
     assert "floor, phi = 97.5 km" in labels and "pass, phi = 135.0 km" in labels

@@ -218,24 +218,28 @@ def _rhc_data(res: RhcResult, prefix: str = "") -> dict[str, Any]:
     }
 
 
-def _basin_columns(p: np.ndarray, goal: Any, rects: np.ndarray) -> dict[str, Any]:
-    """Where a UAV ended, in the landscape of the printed 1-norm (:func:`uavtraj.milp.one_norm_basin`).
+def _end_basins(sc: Any, res: RhcResult, rects: np.ndarray) -> list[Any]:
+    """The 1-norm basin (:func:`uavtraj.milp.one_norm_basin`) of each UAV's last position."""
+    return [one_norm_basin(res.positions[k, -1], v.goal[:2], rects) for k, v in enumerate(sc.vehicles)]
+
+
+def _basin_columns(b: Any) -> dict[str, Any]:
+    """Where a UAV ended, in the landscape of the printed 1-norm, from its basin ``b``.
 
     ``climb_km``: how far the 1-norm must rise from there before the goal can be reached;
     ``basin_floor_km``, ``basin_pass_km``: the floor and pass level of its basin (None when it is in none).
     """
-    b = one_norm_basin(p, goal[:2], rects)
     inside = b.climb > 0.0
     return {"climb_km": b.climb, "basin_floor_km": b.floor if inside else None,
             "basin_pass_km": b.level if inside and np.isfinite(b.level) else None}
 
 
-def _ex2_rows(sc: Any, res: RhcResult, variant: str, suffix: str, rects: np.ndarray,
+def _ex2_rows(sc: Any, res: RhcResult, variant: str, suffix: str, basins: list[Any],
               look_ahead: float) -> list[dict[str, Any]]:
     """Per-UAV rows and the summary row of an Example 2 run; ``vehicle`` gets ``suffix``.
 
-    ``rects`` are the planning boxes [km] and ``look_ahead`` the distance a plan can fly
-    (``v_max N dt``) [km], for the basin columns.
+    ``basins`` are the UAVs' end basins (:func:`_end_basins`) and ``look_ahead`` the distance
+    a plan can fly (``v_max N dt``) [km], for the basin columns.
     """
     rows: list[dict[str, Any]] = []
     for k, v in enumerate(sc.vehicles):
@@ -246,7 +250,7 @@ def _ex2_rows(sc: Any, res: RhcResult, variant: str, suffix: str, rects: np.ndar
                      "compute_time": _compute_until(res, k), "compute_time_thesis": ct,
                      "path_length_km": float(res.path_length()[k]),
                      "final_distance_km": float(np.hypot(*(end - np.asarray(v.goal[:2])))),
-                     **_basin_columns(end, v.goal, rects), "look_ahead_km": look_ahead})
+                     **_basin_columns(basins[k]), "look_ahead_km": look_ahead})
     st = res.solve_times
     D = _pair_distances(res)
     total = float(st.sum())
@@ -301,10 +305,9 @@ def _close_approach(res: RhcResult, d_col: float) -> str | None:
             "other UAVs (7.4) would rule this out.")
 
 
-def _held(sc: Any, res: RhcResult, rects: np.ndarray) -> tuple[list[Any], list[int]]:
-    """The 1-norm basin of each UAV's last position, and the UAVs that did not arrive and end in one."""
-    ends = [one_norm_basin(res.positions[k, -1], v.goal[:2], rects) for k, v in enumerate(sc.vehicles)]
-    return ends, [k for k, b in enumerate(ends) if b.climb > 0.0 and not res.reached[k]]
+def _held(res: RhcResult, ends: list[Any]) -> list[int]:
+    """The UAVs that did not arrive and end in a basin (``ends`` from :func:`_end_basins`)."""
+    return [k for k, b in enumerate(ends) if b.climb > 0.0 and not res.reached[k]]
 
 
 def _basin_data(ends: list[Any], held: list[int]) -> dict[str, Any]:
@@ -388,13 +391,13 @@ def _alone_row(sc: Any, res: RhcResult, rects: np.ndarray) -> dict[str, Any]:
     goal = np.asarray(v.goal[:2])
     n = int(np.count_nonzero(res.active[0])) + 1
     phi = np.abs(res.positions[0, :n] - goal).sum(axis=1)
-    level = one_norm_basin(res.positions[0, -1], goal, rects).level
-    inside = np.flatnonzero(phi < level) if np.isfinite(level) else np.array([], dtype=int)
+    end = one_norm_basin(res.positions[0, -1], goal, rects)
+    inside = np.flatnonzero(phi < end.level) if np.isfinite(end.level) else np.array([], dtype=int)
     c = res.counts()
     return {"vehicle": v.name + " (alone)", "variant": "printed cost, alone, each step to its gap",
             "reached": bool(res.reached[0]), "flight_time": float(res.flight_time[0]),
             "final_distance_km": float(np.hypot(*(res.positions[0, -1] - goal))),
-            **_basin_columns(res.positions[0, -1], v.goal, rects),
+            **_basin_columns(end),
             "steps": len(res.steps), "optimal_steps": c["optimal"], "time_limit_steps": c["time_limit"],
             "rescue_steps": c["rescue"], "step_time_max": float(res.solve_times.max()),
             "compute_time": float(res.solve_times.sum()),
@@ -428,8 +431,9 @@ def ex_4_11(profile: str) -> Result:
     res, alone, ctg = _pmap(_ex2_task, [("fleet", cfg), ("alone", alone_cfg), ("fleet", ctg_cfg)], _workers())
     rects = threat_rects(sc, cfg.box_scale)
     look = max(v.v_max for v in sc.vehicles) * cfg.horizon * cfg.dt / 1000.0   # [km] a plan can fly
-    rows = (_ex2_rows(sc, res, "printed cost", "", rects, look)
-            + _ex2_rows(sc, ctg, "cost-to-go", " (cost-to-go)", rects, look)
+    ends = _end_basins(sc, res, rects)
+    rows = (_ex2_rows(sc, res, "printed cost", "", ends, look)
+            + _ex2_rows(sc, ctg, "cost-to-go", " (cost-to-go)", _end_basins(sc, ctg, rects), look)
             + [_alone_row(sc, alone, rects)])
     data = _rhc_data(res)
     data.update(_rhc_data(ctg, prefix="ctg_"))
@@ -461,7 +465,7 @@ def ex_4_11(profile: str) -> Result:
             "hard (600 minimum-speed binaries), and work along the wall only slowly, turning off it again and again — "
             "the behaviour that section 4.12 gives as the reason for its dynamic boundaries; final_distance_km is "
             "where each UAV is when the run ends.")
-        ends, held = _held(sc, res, rects)
+        held = _held(res, ends)
         if held:
             notes.append(_basin_note(sc, res, ends, held, rects, look, cfg.horizon * cfg.dt))
             data.update(_basin_data(ends, held))
