@@ -13,10 +13,11 @@ on which ``phi`` rises above its value at the minimum.  The lowest such rise is 
   **floor** is the minimum of ``phi`` over the basin, and the basin's **depth** is pass
   level minus floor: how far the cost must rise before a UAV at the floor can get out.
 
-A plan sees at most ``v_max N dt`` (3 km in Example 2) ahead, and a plan that climbs
-costs more than one that turns back, so a basin much deeper than the look-ahead holds a
-receding-horizon UAV that is driven by the 1-norm alone; the visibility-graph cost-to-go
-(:mod:`uavtraj.milp.costtogo`) has no such basins.
+A plan sees at most ``v_max N dt`` (3 km in Example 2) ahead and the cost never rewards a
+climb; a UAV at minimum speed that cannot turn back within one plan slides along a wall,
+uphill if need be, but only by chance towards a pass.  So a basin much deeper than the
+look-ahead holds a receding-horizon UAV that is driven by the 1-norm alone; the
+visibility-graph cost-to-go (:mod:`uavtraj.milp.costtogo`) has no such basins.
 
 Free space is sampled on a grid of spacing ``resolution`` aligned with the origin, so box
 edges on multiples of it lie on grid nodes.  A node is blocked only when it is *strictly*

@@ -310,9 +310,14 @@ def _held(res: RhcResult, ends: list[Any]) -> list[int]:
     return [k for k, b in enumerate(ends) if b.climb > 0.0 and not res.reached[k]]
 
 
+def _deepest(ends: list[Any], held: list[int]) -> Any:
+    """The deepest of the basins ``ends[k]`` of the held UAVs ``k``."""
+    return ends[max(held, key=lambda k: ends[k].depth)]
+
+
 def _basin_data(ends: list[Any], held: list[int]) -> dict[str, Any]:
     """Figure data of the deepest basin a UAV is held in (every second grid node)."""
-    b = ends[max(held, key=lambda k: ends[k].depth)]
+    b = _deepest(ends, held)
     return {"basin_xs": b.xs[::2], "basin_ys": b.ys[::2], "basin_mask": b.mask[::2, ::2],
             "basin_floor_point": b.floor_point, "basin_floor": b.floor, "basin_level": b.level,
             "basin_passes": b.passes}
@@ -325,7 +330,7 @@ def _basin_note(sc: Any, res: RhcResult, ends: list[Any], held: list[int], rects
     ``look_ahead`` [km] is ``v_max N dt``, ``horizon_s`` [s] is ``N dt``.
     """
     goal = np.asarray(sc.vehicles[0].goal[:2])
-    b = ends[max(held, key=lambda k: ends[k].depth)]
+    b = _deepest(ends, held)
     closed = one_norm_basin(b.floor_point, goal, rects, closed=True)
     seam = (f"through the zero-width seams where boxes touch; {closed.level:.1f} km with the seams closed"
             if closed.level > b.level + 1.0 else "the same with the boxes' boundaries closed")
