@@ -13,6 +13,7 @@ __all__ = [
     "NoSolutionError",
     "SolverError",
     "TargetError",
+    "Interrupted",
 ]
 
 
@@ -54,3 +55,24 @@ class TargetError(UavtrajError, KeyError):
 
     def __str__(self) -> str:  # KeyError would quote the message
         return str(self.args[0]) if self.args else ""
+
+
+
+class Interrupted(UavtrajError):
+    """A long run stopped by SIGINT or SIGTERM after saving what had finished.
+
+    The CLI prints the message in one line and exits with status 130.
+
+    Parameters
+    ----------
+    message : str
+        What was saved and how to resume, e.g.
+        ``"interrupted: 7 of 15 records saved; rerun the same command to resume"``.
+    saved, total : int
+        Results kept and results asked for.
+    """
+
+    def __init__(self, message: str, saved: int = 0, total: int = 0):
+        self.saved = saved
+        self.total = total
+        super().__init__(message)
