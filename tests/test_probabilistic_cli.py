@@ -47,7 +47,7 @@ def test_output_file_and_team(tmp_path, capsys):
 
 def test_max_steps_is_a_result_not_an_error(scen, capsys):
     code, out, _ = run(capsys, "probabilistic", scen, "--max-steps", "5")
-    assert code == 0 and "max_steps" in out
+    assert code == 1 and "max_steps" in out  # ran, goal not met (README exit-code convention)
 
 
 @pytest.mark.parametrize("argv, msg", [
@@ -57,8 +57,8 @@ def test_max_steps_is_a_result_not_an_error(scen, capsys):
     (["--vehicle", "4"], "no vehicle 4"),
     (["--max-steps", "0"], "max-steps"),
     (["--mode", "4d"], "invalid choice"),
-    (["--threshold", "x"], "invalid float"),
-    (["-o", "out.txt"], "use .json"),
+    (["--threshold", "x"], "--threshold: expected a number in (0, 1]"),
+    (["-o", "out.txt"], "use one of .json"),
 ])
 def test_bad_input_exits_2_with_one_line(scen, capsys, argv, msg):
     code, out, err = run(capsys, "probabilistic", scen, *argv)

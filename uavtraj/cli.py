@@ -1,8 +1,17 @@
 """The ``uavtraj`` command.
 
-Bad input (a missing file, an invalid scenario, an unknown target, a bad option) prints
-one line on stderr and exits with status 2; a failure of the planner itself is reported
-as a result with a status, not a crash.
+Exit status, the same for every subcommand:
+
+* 0 -- the plan meets its goal (a planner reached its goal; ``scenario validate``: the file
+  is valid; ``reproduce``, ``study``: every result was computed, whatever it says);
+* 1 -- it ran and no plan meets the goal (infeasible, not reached, a limit hit);
+* 2 -- bad input or usage: one line on stderr naming the file, field or option, never a
+  traceback; no output file is created or changed;
+* 130 -- interrupted (SIGINT or SIGTERM); what had finished is saved.
+
+Every numeric option has a documented range (shown by ``--help``), checked before any
+work is done.  Every file written goes through a temporary file and :func:`os.replace`,
+so a failed write leaves the old file as it was.
 
 Examples
 --------
@@ -22,15 +31,25 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
+import signal
 import sys
 from pathlib import Path
-from typing import Callable, Sequence
+from typing import Any, Callable, Sequence
 
-from .errors import ScenarioError, UavtrajError
+from ._atomic import atomic_savefig, atomic_write, check_destination
+from .errors import Interrupted, ScenarioError, UavtrajError
 
-__all__ = ["main", "build_parser"]
+__all__ = ["main", "build_parser", "EXIT_OK", "EXIT_NOT_MET", "EXIT_BAD_INPUT", "EXIT_INTERRUPTED"]
 
+#: Exit status: the plan meets its goal.
+EXIT_OK = 0
+#: Exit status: it ran and no plan meets the goal (infeasible, not reached, a limit hit).
+EXIT_NOT_MET = 1
+#: Exit status: bad input or usage.
 EXIT_BAD_INPUT = 2
+#: Exit status: interrupted by SIGINT or SIGTERM.
+EXIT_INTERRUPTED = 130
 
 
 class _Parser(argparse.ArgumentParser):
@@ -58,8 +77,8 @@ def _cmd_scenario_validate(args: argparse.Namespace) -> int:
 def _cmd_scenario_random(args: argparse.Namespace) -> int:
     from .scenario import random_scenario, save_scenario
 
-    sc = random_scenario(args.kind, args.seed)
     path = _writable(args.output, (".toml", ".json"))
+    sc = random_scenario(args.kind, args.seed)
     save_scenario(sc, path)
     print(f"wrote {path} ({len(sc.threats)} threats, seed {args.seed})")
     return 0
@@ -69,10 +88,10 @@ def _cmd_risk_map(args: argparse.Namespace) -> int:
     from .plotting import risk_map
     from .scenario import load_scenario
 
-    sc = load_scenario(args.scenario)
     path = _writable(args.output, (".png", ".pdf", ".svg"))
+    sc = load_scenario(args.scenario)
     fig, _ = risk_map(sc, t=args.time, altitude=args.altitude, resolution=args.resolution)
-    fig.savefig(path, dpi=args.dpi)
+    atomic_savefig(fig, path, dpi=args.dpi)
     print(f"wrote {path}")
     return 0
 
@@ -86,13 +105,13 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
         return 0
     if not args.target:
         raise _UsageError("uavtraj reproduce: give a TARGET or --list (see --help)")
+    out = _output_dir(args.out) if args.out else None
     res = reproduce.run(args.target, args.profile, force=args.force)
     js = res.to_json()
-    if args.out:
-        out = _output_dir(args.out)
-        (out / f"{res.target}.json").write_text(json.dumps(js, indent=2) + "\n")
+    if out is not None:
+        atomic_write(out / f"{res.target}.json", json.dumps(js, indent=2) + "\n")
         for name, fig in res.figures():
-            fig.savefig(out / f"{name}.png", dpi=110)
+            atomic_savefig(fig, out / f"{name}.png", dpi=110)
     if args.json:
         print(json.dumps(js, indent=2))
     else:
@@ -146,6 +165,8 @@ def _print_result(js: dict) -> None:
 def _output_dir(path: str) -> Path:
     """Create directory ``path`` (and parents) for output files; ScenarioError when it cannot be."""
     out = Path(path)
+    if out.exists() and not out.is_dir():
+        raise ScenarioError("not a directory", str(out))
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as e:
@@ -154,12 +175,17 @@ def _output_dir(path: str) -> Path:
 
 
 def _writable(path: str, suffixes: tuple[str, ...]) -> Path:
+    """Output file ``path``, checked before any work: its suffix, its directory, and that it is not a
+    device, a directory or a FIFO (:func:`uavtraj._atomic.check_destination`)."""
     p = Path(path)
     if p.suffix.lower() not in suffixes:
         raise ScenarioError(f"unsupported file type {p.suffix or '(none)'!r}; use one of {', '.join(suffixes)}", path)
-    if p.parent and not p.parent.exists():
-        raise ScenarioError("directory does not exist", str(p.parent))
-    return p
+    parent = p.parent if str(p.parent) else Path(".")
+    if not parent.exists():
+        raise ScenarioError("directory does not exist", str(parent))
+    if not parent.is_dir():
+        raise ScenarioError("not a directory", str(parent))
+    return check_destination(p)
 
 
 # -- parser -----------------------------------------------------------------------------------
@@ -179,17 +205,20 @@ def build_parser() -> argparse.ArgumentParser:
     r = scs.add_parser("random", help="write a seeded random scenario (thesis 6.6.1 or 4.12)")
     r.add_argument("--kind", choices=["comparison", "dynamic"], default="comparison",
                    help="comparison: 6.6.1 (7 or 27 km SAMs); dynamic: 4.12 (7 or 25 km)")
-    r.add_argument("--seed", type=_nonneg_int, required=True)
+    r.add_argument("--seed", type=SEED, required=True)
     r.add_argument("-o", "--output", required=True, help="output file, .toml or .json")
     r.set_defaults(func=_cmd_scenario_random)
 
     rm = sub.add_parser("risk-map", help="draw the overall risk (eq. 5.2.7) of a scenario to an image")
     rm.add_argument("scenario")
     rm.add_argument("-o", "--output", required=True, help="output image (.png, .pdf, .svg)")
-    rm.add_argument("--time", type=float, default=0.0, help="time [s] for time-varying threats")
-    rm.add_argument("--altitude", type=float, default=None, help="altitude [km]; default: the first UAV's")
-    rm.add_argument("--resolution", type=_pos_int, default=200, help="grid cells along the longer side")
-    rm.add_argument("--dpi", type=_pos_int, default=120)
+    rm.add_argument("--time", type=Num(float, 0, 1e7, unit="[s]"), default=0.0,
+                    help="time [s] for time-varying threats")
+    rm.add_argument("--altitude", type=Num(float, 0, 100, unit="[km]"), default=None,
+                    help="altitude [km]; default: the first UAV's")
+    rm.add_argument("--resolution", type=Num(int, 2, 2000), default=200,
+                    help="grid cells along the longer side")
+    rm.add_argument("--dpi", type=Num(int, 20, 1200), default=120, help="dots per inch of a .png")
     rm.set_defaults(func=_cmd_risk_map)
 
     rp = sub.add_parser("reproduce", help="recompute a thesis table or figure (see --list)")
@@ -203,63 +232,130 @@ def build_parser() -> argparse.ArgumentParser:
     rp.set_defaults(func=_cmd_reproduce)
 
     st = sub.add_parser("study", help="run the five-planner comparison of thesis 6.6 (resumable)")
-    st.add_argument("--scenarios", type=_nonneg_int, default=100, help="number of seeded 6.6.1 scenarios")
+    st.add_argument("--scenarios", type=Num(int, 0, STUDY_MAX_SCENARIOS), default=100,
+                    help="number of seeded 6.6.1 scenarios")
     st.add_argument("--methods", default="all", help="'all' or a comma list of M1..M5, line")
-    st.add_argument("--seed", type=_nonneg_int, default=0)
+    st.add_argument("--seed", type=Num(int, 0, 10**9), default=0, help="study seed")
     st.add_argument("--out", default="results", help="directory of records.jsonl")
-    st.add_argument("--workers", type=_pos_int, default=None, help="local processes (default: all CPUs)")
+    st.add_argument("--workers", type=Num(int, 1, 256), default=None, help="local processes (default: all CPUs)")
     st.add_argument("--dask", metavar="ADDRESS", default=None, help="run on a Dask scheduler, e.g. tcp://HOST:8786")
     st.add_argument("--profile", choices=["quick", "full"], default="full")
     st.add_argument("--force", action="store_true", help="recompute existing records")
     st.set_defaults(func=_cmd_study)
-    from .graph._cli import add_parser as _add_graph_parser  # issue 7: uavtraj voronoi
-
-    _add_graph_parser(sub)
-
-    from .probabilistic.cli import add_parser as _add_probabilistic
-    _add_probabilistic(sub)
-
-    from .ocp._cli import add_ocp_parser
-
-    add_ocp_parser(sub)
-    from .coop.cli import add_parser as _add_coop  # issue 9: uavtraj coop
-    _add_coop(sub)
+    from .coop.cli import add_parser as _add_coop
+    from .graph._cli import add_parser as _add_graph
     from .milp.cli import add_parser as _add_milp
+    from .ocp._cli import add_ocp_parser
+    from .probabilistic.cli import add_parser as _add_probabilistic
 
-    _add_milp(sub, _Parser, _pos_int, _pos_float)
+    _add_graph(sub)
+    _add_probabilistic(sub)
+    add_ocp_parser(sub)
+    _add_coop(sub)
+    _add_milp(sub)
+    _document_ranges(p)
     return p
 
 
-def _nonneg_int(s: str) -> int:
-    try:
-        v = int(s)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a non-negative integer, got {s!r}") from None
-    if v < 0:
-        raise argparse.ArgumentTypeError(f"expected a non-negative integer, got {s!r}")
-    return v
+#: Scenarios of one study: ``scenario_seed`` keeps them independent of the study size below 100 000.
+STUDY_MAX_SCENARIOS = 100_000
 
 
-def _pos_int(s: str) -> int:
-    v = _nonneg_int(s)
-    if v == 0:
-        raise argparse.ArgumentTypeError("expected a positive integer, got 0")
-    return v
+class Num:
+    """argparse ``type=`` of a numeric option with its range, checked before any work is done.
+
+    Parameters
+    ----------
+    kind : {int, float}
+    lo, hi : float
+        The range; ``None`` for no bound on that side (the limits of a size option are
+        never ``None``).  ``float`` values must be finite.
+    lo_open, hi_open : bool
+        Exclude the end points.
+    unit : str
+        Shown in ``--help`` and in the message, e.g. ``"[km]"``.
+
+    >>> Num(int, 1, 200)("12"), Num(float, 0, 1, lo_open=True).describe()
+    (12, 'a number in (0, 1]')
+    """
+
+    def __init__(self, kind: type, lo: float | None, hi: float | None, *, lo_open: bool = False,
+                 hi_open: bool = False, unit: str = ""):
+        if kind not in (int, float):
+            raise TypeError(f"kind must be int or float, got {kind!r}")
+        self.kind, self.lo, self.hi, self.lo_open, self.hi_open, self.unit = kind, lo, hi, lo_open, hi_open, unit
+        self.__name__ = "integer" if kind is int else "number"
+
+    def describe(self) -> str:
+        """The range in words and interval notation, e.g. ``"an integer in [1, 200]"``."""
+        what = "an integer" if self.kind is int else "a number"
+        lo = "-inf" if self.lo is None else f"{self.lo:g}"
+        hi = "inf" if self.hi is None else f"{self.hi:g}"
+        rng = f"{'(' if self.lo_open or self.lo is None else '['}{lo}, {hi}{')' if self.hi_open or self.hi is None else ']'}"
+        return f"{what} in {rng}" + (f" {self.unit}" if self.unit else "")
+
+    def contains(self, v: float) -> bool:
+        """Whether ``v`` lies in the range."""
+        if not math.isfinite(v):
+            return False
+        if self.lo is not None and (v < self.lo or (self.lo_open and v == self.lo)):
+            return False
+        return not (self.hi is not None and (v > self.hi or (self.hi_open and v == self.hi)))
+
+    def __call__(self, text: str) -> int | float:
+        try:
+            v: int | float = int(text) if self.kind is int else float(text)
+        except (ValueError, OverflowError):
+            raise argparse.ArgumentTypeError(f"expected {self.describe()}, got {text!r}") from None
+        if not self.contains(v):
+            raise argparse.ArgumentTypeError(f"expected {self.describe()}, got {text!r}")
+        return v
+
+    def __repr__(self) -> str:
+        return f"Num({self.describe()})"
 
 
-def _pos_float(s: str) -> float:
-    try:
-        v = float(s)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a positive number, got {s!r}") from None
-    if not (v > 0 and v < float("inf")):
-        raise argparse.ArgumentTypeError(f"expected a positive number, got {s!r}")
-    return v
+#: Seeds of the random generators (numpy's default_rng takes any non-negative integer).
+SEED = Num(int, 0, 2**32 - 1)
+
+
+def _document_ranges(parser: argparse.ArgumentParser) -> None:
+    """Append each numeric option's range to its ``--help`` text (recursively over subcommands)."""
+    for act in parser._actions:
+        if isinstance(act.type, Num) and "range:" not in (act.help or ""):
+            act.help = f"{act.help + '; ' if act.help else ''}range: {act.type.describe()}".replace("%", "%%")
+        if isinstance(act, argparse._SubParsersAction):
+            for sp in act.choices.values():
+                _document_ranges(sp)
+
+
+def _one_line(text: str) -> str:
+    return " ".join(str(text).split())
+
+
+def _os_message(e: OSError) -> str:
+    where = e.filename if e.filename is not None else None
+    what = e.strerror or str(e)
+    return f"{where}: {what}" if where is not None else what
+
+
+def _raise_interrupt(signum: int, frame: Any) -> None:
+    raise KeyboardInterrupt
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point; returns the exit status (0 ok, 2 bad input)."""
+    """Entry point; returns the exit status (see the module text: 0, 1, 2 or 130).
+
+    Bad input -- a usage error, a :class:`~uavtraj.errors.UavtrajError`, an ``OSError`` of a
+    file, a file that is not UTF-8 -- is one line on stderr and status 2.  Anything else is a
+    bug and stays a traceback.
+    """
     parser = build_parser()
+    old_term = None
+    try:
+        old_term = signal.signal(signal.SIGTERM, _raise_interrupt)
+    except ValueError:  # not the main thread: leave SIGTERM alone
+        pass
     try:
         args = parser.parse_args(argv)
         func: Callable[[argparse.Namespace], int] | None = getattr(args, "func", None)
@@ -268,16 +364,31 @@ def main(argv: Sequence[str] | None = None) -> int:
             return EXIT_BAD_INPUT
         return func(args)
     except _UsageError as e:
-        print(str(e), file=sys.stderr)
+        print(_one_line(e), file=sys.stderr)
         return EXIT_BAD_INPUT
+    except Interrupted as e:
+        print(_one_line(e), file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except KeyboardInterrupt:
+        print("uavtraj: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
     except UavtrajError as e:
-        print(f"uavtraj: error: {e}", file=sys.stderr)
+        print(f"uavtraj: error: {_one_line(e)}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except BrokenPipeError:  # `uavtraj ... --json | head`: the reader left; not an error of ours
         import os
 
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        return 0
+        return EXIT_OK
+    except OSError as e:  # a file that cannot be read or written
+        print(f"uavtraj: error: {_one_line(_os_message(e))}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except UnicodeError as e:
+        print(f"uavtraj: error: not UTF-8 text: {_one_line(e)}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    finally:
+        if old_term is not None:
+            signal.signal(signal.SIGTERM, old_term)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -20,6 +20,7 @@ __all__ = ["add_parser"]
 
 
 def _run(args: argparse.Namespace) -> int:
+    from .._atomic import atomic_savefig
     from ..cli import _output_dir, _writable
     from ..errors import ScenarioError
     from ..scenario import load_scenario, save_scenario
@@ -40,8 +41,6 @@ def _run(args: argparse.Namespace) -> int:
     out = _output_dir(args.out) if args.out else None
     spec = mission_from_scenario(load_scenario(args.scenario))
     if args.t_max is not None:
-        if not args.t_max > 0:
-            raise ScenarioError(f"must be > 0 [s], got {args.t_max}", "--t-max")
         from dataclasses import replace
 
         spec = replace(spec, t_max=float(args.t_max))
@@ -64,7 +63,7 @@ def _run(args: argparse.Namespace) -> int:
                          ("threat-maps", ch7.threat_snapshots), ("separation", ch7.separation_plot),
                          ("compute-time", ch7.compute_time_plot), ("tasks", ch7.task_timeline)):
             fig, _ = fn(d)
-            fig.savefig(out / f"{name}.png", dpi=110)
+            atomic_savefig(fig, out / f"{name}.png", dpi=110)
         if not args.json:
             print(f"wrote the figures to {out}/")
     return 0 if res.completed else 1
@@ -87,14 +86,15 @@ def _print(res: Any) -> None:
 
 def add_parser(sub: Any) -> None:
     """Register ``uavtraj coop SCENARIO`` on the subparsers ``sub``."""
-    from ..cli import _nonneg_int
+    from ..cli import SEED, Num
 
     p = sub.add_parser("coop", help="simulate the cooperative mission of a scenario (thesis ch. 7)")
     p.add_argument("scenario", nargs="?", help="scenario file (.toml or .json) with a [meta.coop] mission")
     p.add_argument("--example", metavar="FILE", help="write the book's mission to FILE (.toml or .json) and stop")
     p.add_argument("--profile", choices=["quick", "full"], default="full", help="size of the --example mission")
-    p.add_argument("--seed", type=_nonneg_int, default=7, help="seed of the --example mission")
-    p.add_argument("--t-max", type=float, default=None, help="override the mission's time limit [s]")
+    p.add_argument("--seed", type=SEED, default=7, help="seed of the --example mission")
+    p.add_argument("--t-max", type=Num(float, 0, 1e6, lo_open=True, unit="[s]"), default=None,
+                   help="override the mission's time limit [s]")
     p.add_argument("--json", action="store_true", help="print the rows, targets and events as JSON")
     p.add_argument("--out", metavar="DIR", help="also write the mission figures to DIR as PNG")
     p.set_defaults(func=_run)

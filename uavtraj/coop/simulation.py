@@ -38,7 +38,6 @@ True
 
 from __future__ import annotations
 
-import os
 import sys
 import time
 from dataclasses import dataclass, field
@@ -206,7 +205,9 @@ class MissionResult:
 
 
 def _quiet() -> bool:
-    return os.environ.get("UAVTRAJ_QUIET", "") not in ("", "0") or not sys.stderr.isatty()
+    from .._env import quiet
+
+    return quiet() or not sys.stderr.isatty()
 
 
 def check_initial_separation(spec: MissionSpec) -> None:

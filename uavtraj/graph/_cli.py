@@ -1,4 +1,8 @@
-"""The ``uavtraj voronoi`` command: plan with the graph planners from a scenario file."""
+"""The ``uavtraj voronoi`` command: plan with the graph planners from a scenario file.
+
+Exit status 0 when a path was found (status ``optimal``), 1 when the planner ran and found
+none (infeasible length bound, no path), 2 on bad input.
+"""
 
 from __future__ import annotations
 
@@ -10,21 +14,18 @@ __all__ = ["add_parser"]
 
 
 def _run(args: argparse.Namespace) -> int:
+    from .._atomic import atomic_savefig
     from ..cli import _writable
     from ..errors import ScenarioError
     from ..scenario import load_scenario
     from .planners import visibility_plan, voronoi_plan
 
+    out = _writable(args.output, (".png", ".pdf", ".svg")) if args.output else None
     sc = load_scenario(args.scenario)
     if not sc.vehicles:
         raise ScenarioError("the scenario has no vehicle to plan for", "vehicles")
     if args.vehicle >= len(sc.vehicles):
         raise ScenarioError(f"no vehicle {args.vehicle}; the scenario has {len(sc.vehicles)}", "--vehicle")
-    if args.length_bound is not None and not args.length_bound > 0:
-        raise ScenarioError(f"must be > 0 [km], got {args.length_bound}", "--length-bound")
-    if not 0.0 <= args.k <= 1.0:
-        raise ScenarioError(f"must lie in [0, 1], got {args.k}", "--k")
-    out = _writable(args.output, (".png", ".pdf", ".svg")) if args.output else None
     if args.method == "visibility":
         if args.length_bound is not None:
             raise ScenarioError("the visibility planner has no length bound; use --method voronoi", "--length-bound")
@@ -56,26 +57,28 @@ def _run(args: argparse.Namespace) -> int:
         ax.set_ylim(a.ymin, a.ymax)
         ax.set_aspect("equal")
         ax.legend(fontsize=8)
-        fig.savefig(out, dpi=120)
+        atomic_savefig(fig, out, dpi=120)
         print(f"wrote {out}")
     return 0 if plan.status == "optimal" else 1
 
 
 def add_parser(sub: Any) -> None:
     """Register ``uavtraj voronoi SCENARIO`` on the subparsers ``sub``."""
-    from ..cli import _nonneg_int, _pos_int
+    from ..cli import SEED, Num
 
     p = sub.add_parser("voronoi", help="plan on the Voronoi graph (M1) or the visibility graph (M2) (thesis ch. 6)")
     p.add_argument("scenario", help="scenario file (.toml or .json)")
     p.add_argument("--method", choices=["voronoi", "visibility"], default="voronoi")
-    p.add_argument("--vehicle", type=_nonneg_int, default=0, help="index of the vehicle (default 0)")
+    p.add_argument("--vehicle", type=Num(int, 0, 10_000), default=0, help="index of the vehicle (default 0)")
     p.add_argument("--rule", choices=["exact", "three-point", "risk"], default="exact",
                    help="edge threat cost: exact exposure, eq. 6.3.1, or integrated ch.-5 risk")
-    p.add_argument("--k", type=float, default=0.5, help="threat weight of eq. 6.3.3 (default 0.5)")
-    p.add_argument("--length-bound", type=float, default=None, help="length-constrained least-risk path [km]")
-    p.add_argument("--fictitious", type=_nonneg_int, default=0, help="zero-strength fictitious threats (6.5.2)")
-    p.add_argument("--seed", type=_nonneg_int, default=0, help="seed of the fictitious threats")
-    p.add_argument("--sides", type=_pos_int, default=16, help="polygon sides of the visibility planner")
+    p.add_argument("--k", type=Num(float, 0, 1), default=0.5, help="threat weight of eq. 6.3.3 (default 0.5)")
+    p.add_argument("--length-bound", type=Num(float, 0, 1e6, lo_open=True, unit="[km]"), default=None,
+                   help="length-constrained least-risk path [km]")
+    p.add_argument("--fictitious", type=Num(int, 0, 2000), default=0,
+                   help="zero-strength fictitious threats (6.5.2)")
+    p.add_argument("--seed", type=SEED, default=0, help="seed of the fictitious threats")
+    p.add_argument("--sides", type=Num(int, 3, 1024), default=16, help="polygon sides of the visibility planner")
     p.add_argument("--no-refine", action="store_true", help="skip the local searches of 6.4.1")
     p.add_argument("--json", action="store_true", help="print the plan as JSON")
     p.add_argument("-o", "--output", help="also draw the plan to an image (.png, .pdf, .svg)")

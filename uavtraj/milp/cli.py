@@ -6,27 +6,25 @@
     uavtraj milp fixed example.toml -o plan.json -N 130
 
 Bad input (file, scenario, parameters) is a :class:`~uavtraj.errors.ScenarioError`:
-one line on stderr, exit status 2.
+one line on stderr, exit status 2.  Exit status 0 when every planned vehicle reached its
+goal, 1 when the run ended otherwise (infeasible, not reached, the simulated time limit).
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
+from .._atomic import write_json
 from ..errors import ScenarioError
 
 __all__ = ["add_parser"]
 
 
 def _out_path(path: str) -> Path:
-    p = Path(path)
-    if p.suffix.lower() != ".json":
-        raise ScenarioError(f"the output must be a .json file, got {p.suffix or '(none)'!r}", path)
-    if p.parent and not p.parent.exists():
-        raise ScenarioError("directory does not exist", str(p.parent))
-    return p
+    from ..cli import _writable
+
+    return _writable(path, (".json",))
 
 
 def _cmd_rhc(args: argparse.Namespace) -> int:
@@ -40,14 +38,16 @@ def _cmd_rhc(args: argparse.Namespace) -> int:
                             ("cost_to_go", args.cost_to_go)) if v is not None}
     preset = {"table-4.1": RhcConfig.table_4_1, "table-4.2": RhcConfig.table_4_2}[args.preset]
     cfg = preset(**kw)
+    if args.vehicle is not None and args.vehicle >= len(sc.vehicles):
+        raise ScenarioError(f"no vehicle {args.vehicle}; the scenario has {len(sc.vehicles)}", "--vehicle")
     vehicles = None if args.vehicle is None else [args.vehicle]
     res = plan_receding(sc, cfg, vehicles=vehicles, progress=None if not args.quiet else False)
-    out.write_text(json.dumps(res.to_dict(), indent=1) + "\n")
+    write_json(out, res.to_dict())
     c = res.counts()
     st = res.solve_times
     print(f"wrote {out}: {res.status}, {len(res.steps)} steps, solve time max {st.max():.3f} s, "
           f"total {st.sum():.1f} s; steps optimal {c['optimal']}, time limit {c['time_limit']}, rescue {c['rescue']}")
-    return 0
+    return 0 if bool(res.reached.all()) else 1
 
 
 def _cmd_fixed(args: argparse.Namespace) -> int:
@@ -68,36 +68,41 @@ def _cmd_fixed(args: argparse.Namespace) -> int:
         blob["vehicles"] = [{"t": (cfg.dt * np.arange(cfg.N + 1)).tolist(), "x": pl.positions[k, :, 0].tolist(),
                              "y": pl.positions[k, :, 1].tolist(), "vx": pl.velocities[k, :, 0].tolist(),
                              "vy": pl.velocities[k, :, 1].tolist()} for k in range(pl.positions.shape[0])]
-    out.write_text(json.dumps(blob, indent=1) + "\n")
+    write_json(out, blob)
     print(f"wrote {out}: {pl.status}, cost {pl.cost:.6g}, {pl.solve_time:.2f} s, reached {pl.reached.tolist()}")
-    return 0
+    return 0 if pl.positions is not None and bool(pl.reached.all()) else 1
 
 
-def add_parser(sub, parser_class, pos_int, pos_float) -> None:
+def add_parser(sub) -> None:
     """Add ``milp rhc`` and ``milp fixed`` to the ``uavtraj`` subcommands."""
+    from ..cli import Num
+
     mp = sub.add_parser("milp", help="MILP trajectory planning (thesis chapter 4), written as JSON")
-    ms = mp.add_subparsers(dest="milp_command", metavar="PLANNER", parser_class=parser_class)
+    ms = mp.add_subparsers(dest="milp_command", metavar="PLANNER", parser_class=type(mp))
     r = ms.add_parser("rhc", help="receding-horizon plan of a scenario file")
     r.add_argument("scenario")
     r.add_argument("-o", "--output", required=True, help="output .json")
     r.add_argument("--preset", choices=["table-4.1", "table-4.2"], default="table-4.2",
                    help="parameters of Table 4.1 (fixed soft boxes) or 4.2 (dynamic boundaries)")
-    r.add_argument("--horizon", type=pos_int, default=None, help="steps per plan")
-    r.add_argument("--dt", type=pos_float, default=None, help="step [s]")
+    r.add_argument("--horizon", type=Num(int, 1, 200), default=None, help="steps per plan")
+    r.add_argument("--dt", type=Num(float, 0, 600, lo_open=True, unit="[s]"), default=None, help="step [s]")
     r.add_argument("--boundaries", choices=["fixed", "dynamic", "none"], default=None)
-    r.add_argument("--time-limit", type=pos_float, default=None, help="per-step solver limit [s]")
-    r.add_argument("--max-time", type=pos_float, default=None, help="simulated time limit [s]")
+    r.add_argument("--time-limit", type=Num(float, 0, 86400, lo_open=True, unit="[s]"), default=None,
+                   help="per-step solver limit [s]")
+    r.add_argument("--max-time", type=Num(float, 0, 1e6, lo_open=True, unit="[s]"), default=None,
+                   help="simulated time limit [s]")
     r.add_argument("--cost-to-go", choices=["none", "visibility"], default=None,
                    help="terminal cost: 1-norm to the goal (none, the thesis) or to the visibility-graph aim point")
-    r.add_argument("--vehicle", type=int, default=None, help="plan only this vehicle (index)")
+    r.add_argument("--vehicle", type=Num(int, 0, 10_000), default=None, help="plan only this vehicle (index)")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
     r.set_defaults(func=_cmd_rhc)
     f = ms.add_parser("fixed", help="one fixed-horizon MILP from the start")
     f.add_argument("scenario")
     f.add_argument("-o", "--output", required=True, help="output .json")
-    f.add_argument("-N", type=pos_int, required=True, help="steps")
-    f.add_argument("--dt", type=pos_float, default=1.0, help="step [s]")
-    f.add_argument("--time-limit", type=pos_float, default=600.0, help="[s]")
+    f.add_argument("-N", type=Num(int, 1, 2000), required=True, help="steps")
+    f.add_argument("--dt", type=Num(float, 0, 600, lo_open=True, unit="[s]"), default=1.0, help="step [s]")
+    f.add_argument("--time-limit", type=Num(float, 0, 86400, lo_open=True, unit="[s]"), default=600.0,
+                   help="solver limit [s]")
     f.add_argument("--boxes", choices=["hard", "radius", "printed"], default="hard")
     f.add_argument("--method", choices=["disjunctive", "highs"], default="disjunctive")
     f.set_defaults(func=_cmd_fixed)

@@ -6,7 +6,9 @@
     uavtraj ocp two-radar --start 0,0 --goal 20,0 --radar 5,5 --radar 15,-5 [--strength 2 --strength 1]
                           [--q1 1e-4] [--max-length 40] [-n 200] [--json]
 
-Bad input (and a geometry without a minimiser) is reported in one line with exit status 2.
+Bad input is reported in one line with exit status 2.  ``two-radar`` exits 0 when IPOPT
+found a minimiser, 1 when it ran and found none (a geometry without a minimiser in its
+passing class, an unbounded detour, a path through a radar, a solver failure).
 """
 
 from __future__ import annotations
@@ -20,13 +22,18 @@ from ..errors import ScenarioError
 __all__ = ["add_ocp_parser"]
 
 
+#: Largest coordinate of a point option [km].
+COORD_MAX = 1e6
+
+
 def _point(s: str) -> tuple[float, float]:
+    """``"x,y"`` [km] with finite coordinates of magnitude at most :data:`COORD_MAX`."""
     try:
         x, y = (float(v) for v in s.split(","))
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected a point x,y [km], got {s!r}") from None
-    if not (math.isfinite(x) and math.isfinite(y)):
-        raise argparse.ArgumentTypeError(f"expected finite coordinates, got {s!r}")
+    if not (math.isfinite(x) and math.isfinite(y) and abs(x) <= COORD_MAX and abs(y) <= COORD_MAX):
+        raise argparse.ArgumentTypeError(f"expected coordinates in [-{COORD_MAX:g}, {COORD_MAX:g}] [km], got {s!r}")
     return x, y
 
 
@@ -65,12 +72,14 @@ def _two(args: argparse.Namespace) -> int:
     if args.points:
         out["points"] = sol.points.tolist()
     _emit(out, args.json)
-    return 0
+    return 0 if ok and sol.status == "optimal" else 1
 
 
 def _emit(out: dict, as_json: bool) -> None:
     if as_json:
-        print(json.dumps(out, indent=2))
+        from .._atomic import jsonable
+
+        print(json.dumps(jsonable(out), indent=2, allow_nan=False))
         return
     for k, v in out.items():
         print(f"{k}: {v:.10g}" if isinstance(v, float) else f"{k}: {v}")
@@ -78,25 +87,29 @@ def _emit(out: dict, as_json: bool) -> None:
 
 def add_ocp_parser(sub: argparse._SubParsersAction) -> None:
     """Add ``ocp single-radar`` and ``ocp two-radar`` to the ``uavtraj`` parser."""
+    from ..cli import Num
+
+    dist = Num(float, 0, COORD_MAX, lo_open=True, unit="[km]")
     o = sub.add_parser("ocp", help="least-exposure flight by optimal control (thesis ch. 3)")
     oo = o.add_subparsers(dest="ocp_command", metavar="PROBLEM", parser_class=type(o))
     s = oo.add_parser("single-radar", help="closed-form path past one radar at the origin (3.6)")
-    s.add_argument("--r0", type=float, required=True, help="distance of A from the radar [km]")
-    s.add_argument("--rf", type=float, required=True, help="distance of B from the radar [km]")
-    s.add_argument("--theta-f", type=float, required=True, help="angle AOB [deg], below 60")
-    s.add_argument("--strength", type=float, default=1.0)
-    s.add_argument("--speed", type=float, default=1.0, help="[km per time unit]")
+    s.add_argument("--r0", type=dist, required=True, help="distance of A from the radar [km]")
+    s.add_argument("--rf", type=dist, required=True, help="distance of B from the radar [km]")
+    s.add_argument("--theta-f", type=Num(float, 0, 60, hi_open=True, unit="[deg]"), required=True,
+                   help="angle AOB [deg], below 60")
+    s.add_argument("--strength", type=Num(float, 0, 1e6, lo_open=True), default=1.0, help="radar strength")
+    s.add_argument("--speed", type=Num(float, 0, 1e6, lo_open=True), default=1.0, help="[km per time unit]")
     s.add_argument("--json", action="store_true")
     s.set_defaults(func=_single)
     t = oo.add_parser("two-radar", help="direct transcription among point radars (CasADi + IPOPT)")
     t.add_argument("--start", type=_point, required=True, help="x,y [km]")
     t.add_argument("--goal", type=_point, required=True, help="x,y [km]")
     t.add_argument("--radar", type=_point, action="append", help="x,y [km]; repeat per radar")
-    t.add_argument("--strength", type=float, action="append", help="one per radar (default 1)")
-    t.add_argument("--q1", type=float, default=0.0, help="time weight of eq. 3.5.34")
-    t.add_argument("--max-length", type=float, default=None, help="path-length bound [km]")
-    t.add_argument("-n", type=int, default=200, help="segments")
-    t.add_argument("--speed", type=float, default=1.0, help="[km per time unit]")
+    t.add_argument("--strength", type=Num(float, 0, 1e6), action="append", help="one per radar (default 1)")
+    t.add_argument("--q1", type=Num(float, 0, 1e6), default=0.0, help="time weight of eq. 3.5.34")
+    t.add_argument("--max-length", type=dist, default=None, help="path-length bound [km]")
+    t.add_argument("-n", type=Num(int, 4, 20_000), default=200, help="segments")
+    t.add_argument("--speed", type=Num(float, 0, 1e6, lo_open=True), default=1.0, help="[km per time unit]")
     t.add_argument("--points", action="store_true", help="also print the path")
     t.add_argument("--json", action="store_true")
     t.set_defaults(func=_two)

@@ -8,7 +8,8 @@
 
 Bad input (unreadable scenario, invalid parameter) -> one line on stderr, exit 2 (raised
 as :class:`~uavtraj.errors.ScenarioError` and reported by :func:`uavtraj.cli.main`);
-a run that ends with ``max_steps`` or ``blocked`` is a result, exit 0.
+a run that ends with ``max_steps`` or ``blocked`` is a result with that status, exit 1;
+exit 0 when every planned vehicle reached its goal.
 """
 
 from __future__ import annotations
@@ -16,9 +17,9 @@ from __future__ import annotations
 import argparse
 import json
 import math
-from pathlib import Path
 from typing import Any
 
+from .._atomic import write_json
 from ..errors import ScenarioError
 
 __all__ = ["add_parser", "run_command"]
@@ -26,22 +27,32 @@ __all__ = ["add_parser", "run_command"]
 
 def add_parser(sub: Any) -> argparse.ArgumentParser:
     """Add the ``probabilistic`` subcommand to ``sub`` (the subparsers of ``uavtraj``)."""
+    from ..cli import Num
+
     p = sub.add_parser("probabilistic", help="plan with the probabilistic local minimisation of chapter 5")
     p.add_argument("scenario", help="scenario file (.toml or .json)")
-    p.add_argument("--vehicle", type=int, default=None,
+    p.add_argument("--vehicle", type=Num(int, 0, 10_000), default=None,
                    help="vehicle index; default: every vehicle (a decentralised team when there are several)")
     p.add_argument("--mode", choices=["2d", "3d", "constrained"], default="2d",
                    help="2d: reference line only; 3d: disc of --lines lines; constrained: heading+speed search (5.5)")
-    p.add_argument("--lines", type=int, default=8, help="search lines of the 3D disc (default 8)")
-    p.add_argument("--threshold", type=float, default=0.1, help="risk threshold alpha (default 0.1)")
-    p.add_argument("--step", type=float, default=1.0, help="forward step h [km] (2d/3d; default 1)")
-    p.add_argument("--search-angle", type=float, default=60.0, help="maximum search angle [deg] (default 60)")
-    p.add_argument("--lateral-step", type=float, default=5.7, help="lateral step angle [deg] (2d/3d; default 5.7)")
-    p.add_argument("--tolerance", type=float, default=2.0, help="stopping tolerance [km] (default 2)")
-    p.add_argument("--max-steps", type=int, default=None, help="bound on the number of waypoints")
+    p.add_argument("--lines", type=Num(int, 1, 360), default=8, help="search lines of the 3D disc (default 8)")
+    p.add_argument("--threshold", type=Num(float, 0, 1, lo_open=True), default=0.1,
+                   help="risk threshold alpha (default 0.1)")
+    p.add_argument("--step", type=Num(float, 0, 1000, lo_open=True, unit="[km]"), default=1.0,
+                   help="forward step h [km] (2d/3d; default 1)")
+    p.add_argument("--search-angle", type=Num(float, 0, 180, lo_open=True, unit="[deg]"), default=60.0,
+                   help="maximum search angle [deg] (default 60)")
+    p.add_argument("--lateral-step", type=Num(float, 0, 90, lo_open=True, unit="[deg]"), default=5.7,
+                   help="lateral step angle [deg] (2d/3d; default 5.7)")
+    p.add_argument("--tolerance", type=Num(float, 0, 1000, lo_open=True, unit="[km]"), default=2.0,
+                   help="stopping tolerance [km] (default 2)")
+    p.add_argument("--max-steps", type=Num(int, 1, 1_000_000), default=None,
+                   help="bound on the number of waypoints")
     p.add_argument("--strategy", choices=["PA", "HCCM", "HCIM"], default="PA", help="constrained mode (5.7)")
-    p.add_argument("--dt", type=float, default=1.0, help="simulation step [s] (constrained; default 1)")
-    p.add_argument("--speed-threshold", type=float, default=0.0, help="beta of PA (constrained; default 0)")
+    p.add_argument("--dt", type=Num(float, 0, 600, lo_open=True, unit="[s]"), default=1.0,
+                   help="simulation step [s] (constrained; default 1)")
+    p.add_argument("--speed-threshold", type=Num(float, 0, 1), default=0.0,
+                   help="beta of PA (constrained; default 0)")
     p.add_argument("--json", action="store_true", help="print the summaries as JSON")
     p.add_argument("-o", "--output", default=None, help="write the full results (waypoints, times, risk) as .json")
     p.set_defaults(func=run_command)
@@ -52,8 +63,6 @@ def _params(args: argparse.Namespace):
     from .constrained import ConstrainedParams
     from .disc import DiscParams
 
-    if args.max_steps is not None and args.max_steps < 1:
-        raise ScenarioError(f"must be >= 1, got {args.max_steps}", "--max-steps")
     if args.mode == "constrained":
         return ConstrainedParams(dt=args.dt, threshold=args.threshold, speed_threshold=args.speed_threshold,
                                  tolerance=args.tolerance, max_search_angle=math.radians(args.search_angle),
@@ -73,17 +82,15 @@ def run_command(args: argparse.Namespace) -> int:
     from .disc import plan
     from .team import plan_team
 
+    from ..cli import _writable
+
+    out = _writable(args.output, (".json",)) if args.output else None
     sc = load_scenario(args.scenario)
     params = _params(args)
-    out = None
-    if args.output:
-        out = Path(args.output)
-        if out.suffix.lower() != ".json":
-            raise ScenarioError("unsupported file type; use .json", args.output)
-        if not out.parent.exists():
-            raise ScenarioError("directory does not exist", str(out.parent))
     if not sc.vehicles:
         raise ScenarioError("the scenario has no vehicles", "vehicles")
+    if args.vehicle is not None and args.vehicle >= len(sc.vehicles):
+        raise ScenarioError(f"no vehicle {args.vehicle}; the scenario has {len(sc.vehicles)}", "--vehicle")
     constrained = isinstance(params, ConstrainedParams)
     if args.vehicle is not None:
         if constrained:
@@ -96,7 +103,7 @@ def run_command(args: argparse.Namespace) -> int:
     else:
         results = plan_team(sc, params=params, strategy=args.strategy)
     if out is not None:
-        out.write_text(json.dumps([r.to_dict() for r in results], indent=1) + "\n")
+        write_json(out, [r.to_dict() for r in results])
     if args.json:
         print(json.dumps([r.summary() for r in results], indent=2))
     else:
@@ -110,4 +117,4 @@ def run_command(args: argparse.Namespace) -> int:
                 print(f"  note: {n}")
         if out is not None:
             print(f"wrote {out}")
-    return 0
+    return 0 if all(r.reached for r in results) else 1

@@ -20,7 +20,6 @@ import hashlib
 import importlib
 import io
 import json
-import math
 import os
 import pkgutil
 import platform
@@ -28,10 +27,11 @@ import time
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
-from typing import Any, Callable, Iterable, Mapping
+from typing import Any, Callable, Iterable
 
 import numpy as np
 
+from .._atomic import atomic_write, jsonable
 from ..errors import ScenarioError, TargetError
 
 __all__ = [
@@ -112,21 +112,7 @@ class Result:
         return out
 
 
-def _jsonable(v: Any) -> Any:
-    if isinstance(v, (np.bool_, bool)):
-        return bool(v)
-    if isinstance(v, (np.integer,)):
-        return int(v)
-    if isinstance(v, (float, np.floating)):
-        v = float(v)
-        return v if math.isfinite(v) else None
-    if isinstance(v, np.ndarray):
-        return [_jsonable(x) for x in v.tolist()]
-    if isinstance(v, (list, tuple)):
-        return [_jsonable(x) for x in v]
-    if isinstance(v, Mapping):
-        return {str(k): _jsonable(x) for k, x in v.items()}
-    return v
+_jsonable = jsonable
 
 
 @dataclass(frozen=True)
@@ -221,11 +207,10 @@ def current_profile() -> str:
 
 def cache_dir() -> Path:
     """Result cache: ``$UAVTRAJ_CACHE`` or ``$XDG_CACHE_HOME/uavtraj`` (default ``~/.cache/uavtraj``)."""
-    env = os.environ.get("UAVTRAJ_CACHE")
-    if env:
-        return Path(env)
+    from .._env import cache_root
+
     base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(base) / "uavtraj"
+    return cache_root(Path(base) / "uavtraj")
 
 
 @lru_cache(maxsize=1)
@@ -357,20 +342,30 @@ def _load_cached(target_id: str, profile: str) -> Result | None:
     try:
         blob = json.loads(js.read_text())
         data: dict[str, Any] = {}
-        if npz.exists():
-            with np.load(npz, allow_pickle=False) as z:
+        want = blob["provenance"].get("npz_sha256")
+        if want is not None:
+            raw = npz.read_bytes()
+            if hashlib.sha256(raw).hexdigest() != want:
+                return None
+            with np.load(io.BytesIO(raw), allow_pickle=False) as z:
                 data = {k: z[k] for k in z.files}
+        elif npz.exists():  # arrays of another writer or of an older format
+            return None
         data.update(blob.get("data_json", {}))
         r = blob["result"]
         return Result(target=r["target"], title=r["title"], rows=r["rows"], notes=r["notes"], status=r["status"],
                       data=data, profile=profile, elapsed=blob["provenance"].get("elapsed", 0.0))
-    except (OSError, ValueError, KeyError):
-        return None  # a damaged entry is recomputed
+    except Exception:  # noqa: BLE001 - a torn, damaged or foreign entry (BadZipFile, EOFError, ...) is a miss
+        return None
 
 
 def _store(res: Result) -> None:
     js, npz = _cache_paths(res.target, res.profile)
-    js.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        js.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise ScenarioError(f"cannot create the result cache: {e.strerror} (set UAVTRAJ_CACHE to a writable "
+                            "directory)", str(js.parent)) from None
     arrays = {k: np.asarray(v) for k, v in res.data.items() if isinstance(v, np.ndarray)}
     other = {k: _jsonable(v) for k, v in res.data.items() if not isinstance(v, np.ndarray)}
     import uavtraj
@@ -383,13 +378,16 @@ def _store(res: Result) -> None:
         "python": platform.python_version(),
         "numpy": np.__version__,
     }
-    tmp = js.parent / (js.name + ".tmp")
+    # Each file through a unique temporary name and os.replace: two processes storing the same key
+    # (pytest-xdist, two book builds) each leave a whole file.  The .json goes last and holds the
+    # hash of its arrays, so a reader that meets the .json of one writer and the .npz of another
+    # treats the entry as a miss.
     if arrays:
         buf = io.BytesIO()
         np.savez_compressed(buf, **arrays)
-        npz.write_bytes(buf.getvalue())
-    tmp.write_text(json.dumps({"provenance": prov, "result": res.to_json(), "data_json": other}, indent=1))
-    tmp.replace(js)  # atomic: a killed run leaves no half-written entry
+        prov["npz_sha256"] = hashlib.sha256(buf.getvalue()).hexdigest()
+        atomic_write(npz, buf.getvalue())
+    atomic_write(js, json.dumps({"provenance": prov, "result": res.to_json(), "data_json": other}, indent=1))
 
 
 def run(target_id: str, profile: str | None = None, *, cache: bool = True, force: bool = False) -> Result:

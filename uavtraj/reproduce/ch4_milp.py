@@ -7,7 +7,6 @@ solves 5 random scenarios instead of 100, so its rows are *approximate* by const
 
 from __future__ import annotations
 
-import os
 import time
 from dataclasses import replace
 from typing import Any
@@ -51,10 +50,9 @@ EX12_MAX_TIME = 4000.0
 
 
 def _workers() -> int:
-    try:
-        return max(1, int(os.environ.get("UAVTRAJ_WORKERS", "2")))
-    except ValueError:
-        return 2
+    from .._env import workers
+
+    return workers(2)
 
 
 def _pmap(func, items: list, workers: int) -> list:
