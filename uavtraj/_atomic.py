@@ -84,7 +84,11 @@ def atomic_open(path: str | os.PathLike, mode: str = "w", *, encoding: str | Non
     if mode not in ("w", "wb"):
         raise ValueError(f"mode must be 'w' or 'wb', got {mode!r}")
     dest = check_destination(path)
-    fd, tmp = tempfile.mkstemp(dir=dest.parent if str(dest.parent) else ".", prefix=f".{dest.name}.", suffix=".tmp")
+    try:
+        fd, tmp = tempfile.mkstemp(dir=dest.parent if str(dest.parent) else ".", prefix=f".{dest.name}.",
+                                   suffix=".tmp")
+    except OSError as e:  # name the destination, not the temporary file
+        raise OSError(e.errno, f"cannot write: {e.strerror}", str(dest)) from None
     try:
         try:  # the permissions a plain open() would give, or the old file's
             os.fchmod(fd, stat.S_IMODE(os.stat(dest).st_mode))
@@ -94,11 +98,16 @@ def atomic_open(path: str | os.PathLike, mode: str = "w", *, encoding: str | Non
             fh = os.fdopen(fd, mode)
         else:
             fh = os.fdopen(fd, mode, encoding=encoding, newline="")
-        with fh:
-            yield fh
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, dest)
+        try:
+            with fh:
+                yield fh
+                fh.flush()
+                os.fsync(fh.fileno())
+            os.replace(tmp, dest)
+        except OSError as e:
+            if e.filename in (None, tmp):  # name the destination, not the temporary file
+                raise OSError(e.errno, f"cannot write: {e.strerror}", str(dest)) from None
+            raise
     except BaseException:
         try:
             os.unlink(tmp)

@@ -555,7 +555,9 @@ def save_scenario(scenario: Scenario, path: str | Path) -> Path:
     else:
         raise ScenarioError("unknown scenario format: use .toml or .json", str(path))
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(text, encoding="utf-8")
+    from ._atomic import atomic_write
+
+    atomic_write(path, text)  # a failed write leaves an existing file as it was
     return path
 
 
