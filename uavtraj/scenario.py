@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import json
 import math
+import numbers
 import tomllib
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
@@ -38,9 +39,21 @@ __all__ = [
     "random_scenario",
     "random_scenarios",
     "COMPARISON_AREA",
+    "META_KEYS",
+    "SCENARIO_LIMIT",
+    "TIME_LIMIT",
+    "NUMBER_LIMIT",
 ]
 
 KINDS = ("short", "medium", "long")
+
+#: The keys of ``Scenario.meta`` and their types: (type, description).
+META_KEYS: dict[str, tuple[type | tuple[type, ...], str]] = {
+    "generator": (str, "a string"),
+    "thesis_section": (str, "a string"),
+    "order": ((list, tuple), "a list"),
+    "coop": (Mapping, "a table"),
+}
 
 
 def threat_kind(range_km: float) -> str:
@@ -69,21 +82,149 @@ def threat_kind(range_km: float) -> str:
     return "medium"
 
 
-def _finite(value: Any, name: str) -> float:
+# -- validation of numbers (shared by every module that takes numbers) ------------------------
+#: Largest magnitude of a number in a scenario, in its own unit: coordinates and ranges [km],
+#: velocities [km/s], speeds [m/s], accelerations [m/s^2], angles [rad], turn rates [rad/s] and
+#: strengths.  1e6 km is 25 times the Earth's circumference; it keeps the planners' relative
+#: tolerances (1e-9 of the area's size, so at most 2 m) meaningful.
+SCENARIO_LIMIT = 1e6
+#: Largest time in a scenario [s] (range schedules, pop-up times): about 32 years.
+TIME_LIMIT = 1e9
+#: Largest magnitude of a number given to the library's numeric functions (coordinates and
+#: distances [km], times [s], strengths, speeds, ...).  The cubes and fourth powers the models
+#: compute stay below 1e48, far from the float overflow at 1.8e308, and a coordinate of 1e12 km
+#: is still resolved to 0.2 m.  Quantities the models divide by (distances from a radar, speeds,
+#: step sizes) must moreover be at least ``1 / NUMBER_LIMIT`` where the functions say so.
+NUMBER_LIMIT = 1e12
+
+_KIND_NAMES = ((bool, "a boolean"), (np.bool_, "a boolean"), (str, "a string"), (bytes, "bytes"),
+               (Mapping, "a table"), (list, "a list"), (tuple, "a list"), (type(None), "nothing"))
+
+
+def _describe(value: Any) -> str:
+    """Short ``repr (kind)`` of a bad value, for one-line messages."""
+    r = repr(value)
+    if len(r) > 40:
+        r = r[:37] + "..."
+    kind = next((k for t, k in _KIND_NAMES if isinstance(value, t)), f"type {type(value).__name__}")
+    return f"{r} ({kind})"
+
+
+def _bounds_text(low: float | None, strict: bool, limit: float, unit: str) -> str:
+    if low is None:
+        return f"a finite number of magnitude <= {limit:g}{unit}"
+    op = ">" if strict else ">="
+    return f"a number {op} {low:g} and <= {limit:g}{unit}"
+
+
+def _finite_number(value: Any, name: str, *, limit: float = NUMBER_LIMIT, low: float | None = None,
+                   strict: bool = False, unit: str = "") -> float:
+    """``value`` as a float, or :class:`ScenarioError` naming ``name``.
+
+    Accepted: a real number (Python or NumPy, or a 0-d array of one) -- not a boolean, not a
+    string -- that is finite, of magnitude ``<= limit`` and, with ``low``, ``>= low``
+    (``> low`` when ``strict``).  ``unit`` (e.g. ``" [km]"``) is quoted in the message.
+    """
+    v = value
+    if isinstance(v, np.ndarray) and v.ndim == 0:
+        v = v[()]
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
+        raise ScenarioError(f"must be a number{unit}, got {_describe(value)}", name)
     try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ScenarioError(f"must be a number, got {value!r}", name) from None
-    if not math.isfinite(v):
-        raise ScenarioError(f"must be finite, got {v}", name)
-    return v
+        f = float(v)
+    except OverflowError:  # an integer beyond the float range
+        raise ScenarioError(f"must be {_bounds_text(low, strict, limit, unit)}, got an integer of "
+                            f"{len(str(abs(int(v))))} digits", name) from None
+    if not math.isfinite(f) or abs(f) > limit or (low is not None and (f <= low if strict else f < low)):
+        raise ScenarioError(f"must be {_bounds_text(low, strict, limit, unit)}, got {f:g}", name)
+    return f
+
+
+def _finite_array(value: Any, name: str, *, dims: tuple[int, ...] | None = None, limit: float = NUMBER_LIMIT,
+                  low: float | None = None, allow_inf: bool = False, unit: str = "") -> np.ndarray:
+    """``value`` as a float array, or :class:`ScenarioError` naming ``name``.
+
+    Accepted: numbers (not booleans, not strings) in any nesting that NumPy can turn into a
+    regular array, each finite, of magnitude ``<= limit`` and, with ``low``, ``>= low``;
+    ``allow_inf`` lets ``+inf`` through (e.g. the cost of an unusable edge).  With ``dims``
+    the last axis must have one of those lengths (points ``(..., 2|3)``).  The message gives
+    the index of the first bad entry.
+    """
+    try:
+        arr = np.asarray(value)
+        if arr.dtype.kind == "O":  # mixed Python numbers, or something that is not a number
+            if any(isinstance(x, (bool, np.bool_, str, bytes)) for x in arr.flat):
+                raise TypeError
+            arr = arr.astype(float)
+    except (TypeError, ValueError, OverflowError):
+        raise ScenarioError(f"must be an array of numbers{unit}, got {_describe(value)}", name) from None
+    if arr.dtype.kind not in "iuf":
+        raise ScenarioError(f"must be an array of numbers{unit}, got {_describe(value)}", name)
+    arr = arr.astype(float, copy=False)
+    if dims is not None and (arr.ndim == 0 or arr.shape[-1] not in dims):
+        want = " or ".join(f"(..., {d})" for d in dims)
+        raise ScenarioError(f"must have shape {want}{unit}, got {arr.shape}", name)
+    if arr.size == 0:
+        return arr
+    fin = np.isfinite(arr)
+    bad = ~fin
+    if allow_inf:
+        bad &= ~np.isposinf(arr)
+    with np.errstate(invalid="ignore"):
+        bad |= np.abs(np.where(fin, arr, 0.0)) > limit
+        if low is not None:
+            bad |= arr < low
+    if bad.any():
+        k = int(np.flatnonzero(bad.ravel())[0])
+        idx = np.unravel_index(k, arr.shape)
+        where = "" if arr.ndim == 0 else f" at index {idx[0] if arr.ndim == 1 else tuple(int(i) for i in idx)}"
+        if low is not None:
+            what = f"numbers >= {low:g} and <= {limit:g}"
+        elif allow_inf:
+            what = f"finite (or +inf) numbers of magnitude <= {limit:g}"
+        else:
+            what = f"finite numbers of magnitude <= {limit:g}"
+        raise ScenarioError(f"must hold {what}{unit}; got {arr.ravel()[k]:g}{where}", name)
+    return arr
+
+
+def _count(value: Any, name: str, *, low: int = 0, high: int = 10**7) -> int:
+    """``value`` as an int in ``[low, high]`` (an integral float like ``4.0`` is accepted), or ScenarioError."""
+    v = value
+    if isinstance(v, np.ndarray) and v.ndim == 0:
+        v = v[()]
+    ok = not isinstance(v, (bool, np.bool_)) and isinstance(v, numbers.Real)
+    if ok and not isinstance(v, numbers.Integral):
+        ok = math.isfinite(float(v)) and float(v).is_integer()
+    if not ok or not low <= int(v) <= high:
+        raise ScenarioError(f"must be an integer in [{low}, {high}], got {_describe(value)}", name)
+    return int(v)
+
+
+def _text(value: Any, name: str) -> str:
+    """``value`` if it is a string of valid Unicode (it can be written as UTF-8), else ScenarioError."""
+    if not isinstance(value, str):
+        raise ScenarioError(f"must be a string, got {_describe(value)}", name)
+    try:
+        value.encode("utf-8")
+    except UnicodeEncodeError:
+        raise ScenarioError("must be valid Unicode text (it holds a lone surrogate)", name) from None
+    return value
+
+
+def _finite(value: Any, name: str, limit: float = SCENARIO_LIMIT) -> float:
+    """A number of a scenario: finite, of magnitude <= ``limit`` (default :data:`SCENARIO_LIMIT`)."""
+    return _finite_number(value, name, limit=limit)
+
+
+def _is_sequence(value: Any) -> bool:
+    return isinstance(value, (list, tuple, np.ndarray))
 
 
 def _point(value: Any, name: str, dim: int = 3) -> tuple[float, ...]:
-    try:
-        seq = list(value)
-    except TypeError:
-        raise ScenarioError(f"must be a point (x, y[, z]) [km], got {value!r}", name) from None
+    if not _is_sequence(value):
+        raise ScenarioError(f"must be a point (x, y[, z]) [km], got {_describe(value)}", name)
+    seq = list(value)
     if len(seq) == 2 and dim == 3:
         seq = seq + [0.0]
     if len(seq) != dim:
@@ -103,6 +244,9 @@ class Threat:
         Nominal range of the missile ``R_{s,m,l}`` (eq. 5.2.2) [km]; >= 0.
     strength : float
         Radar strength ``s_i`` of the exposure cost ``s_i / d^4`` (eq. 3.3.21); >= 0.
+
+    Every number is a real number (not a string, not a boolean), finite and of magnitude at
+    most :data:`SCENARIO_LIMIT` in its unit (times: :data:`TIME_LIMIT`).
     kind : str
         ``"short"``, ``"medium"`` or ``"long"``; derived from the range when omitted.
     velocity : tuple of float
@@ -130,12 +274,20 @@ class Threat:
         object.__setattr__(self, "range", _finite(self.range, "range"))
         object.__setattr__(self, "strength", _finite(self.strength, "strength"))
         object.__setattr__(self, "velocity", _point(self.velocity, "velocity"))
-        object.__setattr__(self, "active_from", _finite(self.active_from, "active_from"))
+        object.__setattr__(self, "active_from", _finite(self.active_from, "active_from", TIME_LIMIT))
+        if not _is_sequence(self.range_schedule):
+            raise ScenarioError(f"must be a list of [t, R] knots [s, km], got {_describe(self.range_schedule)}",
+                                "range_schedule")
+        for i, k in enumerate(self.range_schedule):
+            if not (_is_sequence(k) and len(k) == 2):
+                raise ScenarioError(f"must be a knot [t, R] [s, km], got {_describe(k)}", f"range_schedule[{i}]")
         sched = tuple(
-            (_finite(k[0], f"range_schedule[{i}][0]"), _finite(k[1], f"range_schedule[{i}][1]"))
+            (_finite(k[0], f"range_schedule[{i}][0]", TIME_LIMIT), _finite(k[1], f"range_schedule[{i}][1]"))
             for i, k in enumerate(self.range_schedule)
         )
         object.__setattr__(self, "range_schedule", sched)
+        _text(self.kind, "kind")
+        _text(self.name, "name")
         if self.range < 0:
             raise ScenarioError(f"must be >= 0 [km], got {self.range}", "range")
         if self.strength < 0:
@@ -205,6 +357,8 @@ class Area:
         Horizontal extent [km]; ``xmax > xmin`` and ``ymax > ymin``.
     zmin, zmax : float
         Altitude band [km]; ``zmax >= zmin``.
+
+    Every bound is a finite number of magnitude at most :data:`SCENARIO_LIMIT` [km].
 
     >>> Area(0, 200, 0, 200).contains((20, 20, 2))
     True
@@ -281,6 +435,9 @@ class Vehicle:
         Label, e.g. ``"UAV1"``.
     role : str
         Free label for the vehicle class (``"recognition"``, ``"attack"`` in ch. 7).
+
+    Every number is a real number (not a string, not a boolean), finite and of magnitude at
+    most :data:`SCENARIO_LIMIT` in its unit.
     """
 
     start: tuple[float, float, float]
@@ -298,9 +455,13 @@ class Vehicle:
     def __post_init__(self) -> None:
         object.__setattr__(self, "start", _point(self.start, "start"))
         object.__setattr__(self, "goal", _point(self.goal, "goal"))
+        if not _is_sequence(self.targets):
+            raise ScenarioError(f"must be a list of points [km], got {_describe(self.targets)}", "targets")
         object.__setattr__(
             self, "targets", tuple(_point(p, f"targets[{i}]") for i, p in enumerate(self.targets))
         )
+        _text(self.name, "name")
+        _text(self.role, "role")
         for name in ("v_min", "v_max", "a_max", "speed", "heading"):
             object.__setattr__(self, name, _finite(getattr(self, name), name))
         if self.turn_rate_max is not None:
@@ -361,12 +522,27 @@ class ThreatArrays:
     strengths: np.ndarray
     index: np.ndarray
 
+    def __post_init__(self) -> None:
+        pos = _finite_array(self.positions, "positions", dims=(3,), unit=" [km]")
+        m = len(pos) if pos.ndim == 2 else -1
+        if m < 0:
+            raise ScenarioError(f"must have shape (M, 3) [km], got {pos.shape}", "positions")
+        ranges = _finite_array(self.ranges, "ranges", low=0.0, unit=" [km]")
+        strengths = _finite_array(self.strengths, "strengths", low=0.0)
+        if ranges.shape != (m,) or strengths.shape != (m,) or np.shape(self.index) != (m,):
+            raise ScenarioError(f"ranges, strengths and index must have shape ({m},) like the positions",
+                                "ranges")
+        object.__setattr__(self, "positions", pos)
+        object.__setattr__(self, "ranges", ranges)
+        object.__setattr__(self, "strengths", strengths)
+
     def __len__(self) -> int:
         return len(self.ranges)
 
     @classmethod
     def from_threats(cls, threats: Iterable[Threat], t: float = 0.0) -> "ThreatArrays":
         """Arrays of the threats active at time ``t`` [s]."""
+        t = _finite_number(t, "t", unit=" [s]")
         rows = [(i, th) for i, th in enumerate(threats) if th.is_active(t)]
         if not rows:
             z = np.zeros(0)
@@ -390,9 +566,13 @@ class Scenario:
     vehicles : tuple of Vehicle
     name : str
     seed : int or None
-        The seed a generated scenario came from (provenance).
+        The seed a generated scenario came from (provenance); a non-negative integer.
     meta : dict
-        Free, JSON-serialisable metadata (e.g. the generator's kind).
+        JSON-serialisable metadata, with the keys of :data:`META_KEYS` only: ``generator``
+        (str, who made the scenario), ``thesis_section`` (str), ``order`` (list, the
+        visiting order of 5.4) and ``coop`` (table, the mission of chapter 7, read by
+        :mod:`uavtraj.coop.mission`).  An unknown key is an error, so a misspelt one is
+        not silently ignored.
     """
 
     area: Area = field(default_factory=Area)
@@ -405,6 +585,10 @@ class Scenario:
     def __post_init__(self) -> None:
         object.__setattr__(self, "threats", tuple(self.threats))
         object.__setattr__(self, "vehicles", tuple(self.vehicles))
+        if isinstance(self.seed, np.integer) and not isinstance(self.seed, np.bool_):
+            object.__setattr__(self, "seed", int(self.seed))
+        if not isinstance(self.meta, Mapping):
+            raise ScenarioError(f"must be a table, got {_describe(self.meta)}", "meta")
         object.__setattr__(self, "meta", dict(self.meta))
         self.validate()
 
@@ -419,6 +603,17 @@ class Scenario:
     # -- validation -------------------------------------------------------------------
     def validate(self) -> None:
         """Raise :class:`ScenarioError` naming the first offending field."""
+        if not isinstance(self.area, Area):
+            raise ScenarioError(f"must be an Area, got {_describe(self.area)}", "area")
+        _text(self.name, "name")
+        if self.seed is not None and (isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0):
+            raise ScenarioError(f"must be a non-negative integer, got {_describe(self.seed)}", "seed")
+        for key, value in self.meta.items():
+            if key not in META_KEYS:
+                raise ScenarioError(f"unknown key {key!r}; allowed: {sorted(META_KEYS)}", "meta")
+            kind, label = META_KEYS[key]
+            if not isinstance(value, kind) or isinstance(value, bool):
+                raise ScenarioError(f"must be {label}, got {_describe(value)}", f"meta.{key}")
         seen: dict[tuple[float, float, float], int] = {}
         for i, th in enumerate(self.threats):
             if not isinstance(th, Threat):
@@ -476,30 +671,36 @@ class Scenario:
     def from_dict(cls, d: Mapping[str, Any]) -> "Scenario":
         """Inverse of :meth:`to_dict`; field errors name their place (``threats[2].range``)."""
         if not isinstance(d, Mapping):
-            raise ScenarioError("a scenario must be a table/object at the top level")
+            raise ScenarioError(f"a scenario must be a table/object at the top level, got {_describe(d)}")
         fmt = d.get("format", "uavtraj-scenario/1")
         if fmt != "uavtraj-scenario/1":
-            raise ScenarioError(f"unknown format {fmt!r}; expected 'uavtraj-scenario/1'", "format")
-        unknown = set(d) - {"format", "name", "seed", "area", "threats", "vehicles", "meta"}
+            raise ScenarioError(f"unknown format {_describe(fmt)}; expected 'uavtraj-scenario/1'", "format")
+        allowed = {"format", "name", "seed", "area", "threats", "vehicles", "meta"}
+        unknown = set(d) - allowed
         if unknown:
-            raise ScenarioError(f"unknown keys {sorted(unknown)}")
+            raise ScenarioError(f"unknown keys {sorted(map(str, unknown))}; allowed: {sorted(allowed)}")
+        if not {"area", "threats", "vehicles"} & set(d):
+            raise ScenarioError("empty scenario: give at least an [area], a [[threats]] or a [[vehicles]] table")
+        for key in ("threats", "vehicles"):
+            if not isinstance(d.get(key, []), (list, tuple)):
+                raise ScenarioError(f"must be a list of tables, got {_describe(d[key])}", key)
         area = _nested(Area.from_dict, d.get("area", {}), "area")
         threats = [_nested(Threat.from_dict, t, f"threats[{i}]") for i, t in enumerate(d.get("threats", []))]
         vehicles = [_nested(Vehicle.from_dict, v, f"vehicles[{i}]") for i, v in enumerate(d.get("vehicles", []))]
-        seed = d.get("seed")
-        if seed is not None and not isinstance(seed, int):
-            raise ScenarioError(f"must be an integer, got {seed!r}", "seed")
-        return cls(area=area, threats=tuple(threats), vehicles=tuple(vehicles), name=str(d.get("name", "")),
-                   seed=seed, meta=dict(d.get("meta", {})))
+        meta = d.get("meta", {})
+        if not isinstance(meta, Mapping):
+            raise ScenarioError(f"must be a table, got {_describe(meta)}", "meta")
+        return cls(area=area, threats=tuple(threats), vehicles=tuple(vehicles), name=d.get("name", ""),
+                   seed=d.get("seed"), meta=dict(meta))
 
 
 def _known(cls: type, d: Mapping[str, Any]) -> dict[str, Any]:
     if not isinstance(d, Mapping):
-        raise ScenarioError(f"must be a table/object, got {type(d).__name__}")
+        raise ScenarioError(f"must be a table/object, got {_describe(d)}")
     names = {f.name for f in fields(cls)}
     unknown = set(d) - names
     if unknown:
-        raise ScenarioError(f"unknown keys {sorted(unknown)}; allowed: {sorted(names)}")
+        raise ScenarioError(f"unknown keys {sorted(map(str, unknown))}; allowed: {sorted(names)}")
     return dict(d)
 
 
@@ -516,29 +717,60 @@ def _nested(builder, d: Any, where: str):
 
 # -- files ------------------------------------------------------------------------------
 def load_scenario(path: str | Path) -> Scenario:
-    """Read a scenario from a ``.toml`` or ``.json`` file.
+    """Read a scenario from a ``.toml`` or ``.json`` file (UTF-8).
 
     Raises
     ------
     ScenarioError
-        Unreadable file, bad syntax or invalid content (the message names the field).
+        The file cannot be read (missing, a directory, no permission), is not UTF-8 text,
+        has bad syntax (the field is the path) or invalid content: a field of the wrong type
+        (a string or a boolean where a number belongs), out of range, an unknown key, or
+        nothing at all (the message names the field, e.g. ``threats[3].range``).
     """
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as e:
-        raise ScenarioError(f"cannot read scenario file: {e.strerror}", str(path)) from None
     suffix = path.suffix.lower()
+    if suffix not in (".toml", ".json"):
+        raise ScenarioError("unknown scenario format: use .toml or .json", str(path))
+    try:
+        raw = path.read_bytes()
+    except OSError as e:  # missing, a directory, no permission, ...
+        raise ScenarioError(f"cannot read scenario file: {e.strerror or e}", str(path)) from None
+    try:
+        text = raw.decode("utf-8-sig")  # UTF-8, with or without a byte-order mark
+    except UnicodeDecodeError as e:
+        raise ScenarioError(f"not UTF-8 text (byte {e.start} is {raw[e.start:e.start + 1]!r}); save the file as "
+                            "UTF-8", str(path)) from None
     try:
         if suffix == ".toml":
             data = tomllib.loads(text)
-        elif suffix == ".json":
-            data = json.loads(text)
         else:
-            raise ScenarioError("unknown scenario format: use .toml or .json", str(path))
-    except (tomllib.TOMLDecodeError, json.JSONDecodeError) as e:
+            data = json.loads(text, object_pairs_hook=_unique_keys)
+    except _DuplicateKey as e:
+        raise ScenarioError(f"syntax error: duplicate key {e.args[0]!r}", str(path)) from None
+    except ValueError as e:  # TOMLDecodeError, JSONDecodeError, an integer of too many digits
         raise ScenarioError(f"syntax error: {e}", str(path)) from None
+    except RecursionError:
+        raise ScenarioError("syntax error: nested too deeply", str(path)) from None
+    if not isinstance(data, dict):
+        raise ScenarioError(f"a scenario must be a table/object at the top level, got {_describe(data)}", str(path))
+    if not {"area", "threats", "vehicles"} & set(data):
+        raise ScenarioError("empty scenario file: give at least an [area], a [[threats]] or a [[vehicles]] table",
+                            str(path))
     return Scenario.from_dict(data)
+
+
+class _DuplicateKey(Exception):
+    pass
+
+
+def _unique_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    """JSON object hook: a key given twice is an error (TOML says so itself)."""
+    out: dict[str, Any] = {}
+    for k, v in pairs:
+        if k in out:
+            raise _DuplicateKey(k)
+        out[k] = v
+    return out
 
 
 def save_scenario(scenario: Scenario, path: str | Path) -> Path:
@@ -595,7 +827,7 @@ def random_scenario(kind: str = "comparison", seed: int = 0, *, keep_clear: bool
     """
     if kind not in _GENERATORS:
         raise ScenarioError(f"unknown kind {kind!r}; use one of {sorted(_GENERATORS)}", "kind")
-    if not isinstance(seed, (int, np.integer)) or seed < 0:
+    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise ScenarioError(f"must be a non-negative integer, got {seed!r}", "seed")
     ranges, section = _GENERATORS[kind]
     rng = np.random.default_rng(int(seed))
@@ -622,6 +854,5 @@ def random_scenarios(kind: str = "comparison", n: int = 100, seed: int = 0) -> l
     Scenario ``i`` does not depend on ``n``, so a study can be extended or split across
     workers and stay reproducible.
     """
-    if n < 0:
-        raise ScenarioError(f"must be >= 0, got {n}", "n")
+    n = _count(n, "n")
     return [random_scenario(kind, seed * 100_000 + i) for i in range(n)]
