@@ -390,3 +390,20 @@ def test_exit_status_plan_not_met_is_1(work, capsys):
     assert json.loads((out / "f.json").read_text())["reached"] == [False]
     code = main(["voronoi", str(s)])
     assert code == 0, capsys.readouterr()
+
+
+# -- sizes -----------------------------------------------------------------------------------------------
+def test_risk_map_in_blocks_equals_one_evaluation(monkeypatch):
+    """The risk map is computed in blocks of rows (bounded memory at --resolution 2000); the
+    blocks give the same grid as one evaluation of eq. 5.2.7 over all cells."""
+    import numpy as np
+
+    from uavtraj.plotting import maps
+    from uavtraj.risk import overall_risk
+
+    sc = random_scenario("comparison", 3)
+    monkeypatch.setattr(maps, "_BLOCK_CELLS", 7 * len(sc.threats))  # 7 cells per block: ragged last block
+    fig, ax = maps.risk_map(sc, resolution=23, levels=None)
+    X, Y = maps.grid(sc.area, 23)
+    P = overall_risk(np.stack([X, Y], axis=-1), sc, altitude=sc.vehicles[0].start[2])
+    np.testing.assert_array_equal(ax.collections[0].get_array().reshape(P.shape), P)

@@ -28,6 +28,10 @@ def grid(area: Area, resolution: int = 200) -> tuple[np.ndarray, np.ndarray]:
     return np.meshgrid(x, y)
 
 
+#: Cells x threats evaluated at once by :func:`risk_map` (bounds its memory at any resolution).
+_BLOCK_CELLS = 2_000_000
+
+
 def risk_map(scenario: Scenario, ax: Any = None, *, t: float = 0.0, altitude: float | None = None,
              resolution: int = 200, model: RiskModel = DEFAULT_MODEL, levels: Any = (0.1, 0.3, 0.5, 0.7, 0.9)):
     """Overall risk (eq. 5.2.7) over the area at one altitude, with threat circles and mission.
@@ -51,7 +55,11 @@ def risk_map(scenario: Scenario, ax: Any = None, *, t: float = 0.0, altitude: fl
     if altitude is None:
         altitude = scenario.vehicles[0].start[2] if scenario.vehicles else 2.0
     X, Y = grid(scenario.area, resolution)
-    P = overall_risk(np.stack([X, Y], axis=-1), scenario, t=t, model=model, altitude=altitude)
+    XY = np.stack([X, Y], axis=-1)
+    # in blocks of rows: the risk model holds a few arrays of (cells x threats) at a time
+    rows = max(1, _BLOCK_CELLS // max(1, X.shape[1] * max(1, len(scenario.threats))))
+    P = np.concatenate([overall_risk(XY[i:i + rows], scenario, t=t, model=model, altitude=altitude)
+                        for i in range(0, X.shape[0], rows)], axis=0)
     mesh = ax.pcolormesh(X, Y, P, shading="auto", cmap="magma_r", vmin=0.0, vmax=1.0)
     if levels is not None and np.ptp(P) > 0:
         cs = ax.contour(X, Y, P, levels=list(levels), colors="k", linewidths=0.5)
