@@ -7,6 +7,11 @@ interrupted study resumes where it stopped (at most the records in flight are lo
 and ``force=True`` recomputes everything.  Each record depends only on its (method,
 scenario, profile): the same seed gives the same results on any number of workers
 (compute *times* vary, of course).
+
+SIGINT or SIGTERM stops a study cleanly: the records finished by then are saved, the
+rest is cancelled, and :class:`~uavtraj.errors.Interrupted` says how many were kept.  A
+record is appended whole or not at all (a failed write truncates the file back), and
+``OUT/.lock`` keeps a second study out of the same directory while one runs.
 """
 
 from __future__ import annotations
@@ -14,21 +19,30 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import signal
+import threading
 import time
 import traceback
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import Future, ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable, Iterable, Sequence
+from typing import Any, Callable, Iterator, Sequence
 
 import numpy as np
 
-from ..errors import ScenarioError
+from ..errors import Interrupted, ScenarioError
 from ..scenario import Scenario, random_scenario
 from .metrics import Plan, evaluate
 
+try:
+    import fcntl
+except ImportError:  # not POSIX
+    fcntl = None  # type: ignore[assignment]
+
 __all__ = ["Method", "METHODS", "register_method", "StudyTask", "run_task", "run_study", "load_records",
-           "scenario_seed", "RECORD_FIELDS"]
+           "scan_records", "scenario_seed", "RECORD_FIELDS"]
 
 #: Keys every record carries (besides method-specific ``extra``).
 RECORD_FIELDS = ("method", "scenario", "seed", "profile", "success", "status", "reason", "peak_waypoint_time",
@@ -195,18 +209,50 @@ def _jsonable(v: Any) -> Any:
     return v
 
 
-def load_records(out: str | Path) -> list[dict[str, Any]]:
-    """Records of ``OUT/records.jsonl`` (a torn last line, from a kill, is ignored)."""
+def _is_record(r: Any) -> bool:
+    return (isinstance(r, dict) and isinstance(r.get("method"), str) and isinstance(r.get("scenario"), int)
+            and not isinstance(r.get("scenario"), bool))
+
+
+def scan_records(out: str | Path) -> tuple[list[dict[str, Any]], int]:
+    """Records of ``OUT/records.jsonl`` and the number of lines skipped as not records.
+
+    A line is a record when it is UTF-8 JSON of an object with a string ``"method"``
+    and an integer ``"scenario"``.  Anything else (a torn last line from a kill, ``null``,
+    a list, a number, bytes that are not UTF-8) is skipped and counted; blank lines are
+    neither.
+
+    Raises
+    ------
+    ScenarioError
+        The file exists but cannot be read.
+    """
     path = Path(out) / "records.jsonl"
-    recs = []
-    if not path.exists():
-        return recs
-    for line in path.read_text().splitlines():
-        try:
-            recs.append(json.loads(line))
-        except json.JSONDecodeError:
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        return [], 0
+    except OSError as e:
+        raise ScenarioError(f"cannot read records: {e.strerror}", str(path)) from None
+    recs: list[dict[str, Any]] = []
+    skipped = 0
+    for line in data.split(b"\n"):
+        if not line.strip():
             continue
-    return recs
+        try:
+            r = json.loads(line.decode("utf-8"))
+        except (UnicodeDecodeError, ValueError, RecursionError):
+            r = None
+        if _is_record(r):
+            recs.append(r)
+        else:
+            skipped += 1
+    return recs, skipped
+
+
+def load_records(out: str | Path) -> list[dict[str, Any]]:
+    """Records of ``OUT/records.jsonl``; lines that are not records are skipped (see :func:`scan_records`)."""
+    return scan_records(out)[0]
 
 
 def _progress(total: int, initial: int, quiet: bool):
@@ -230,20 +276,50 @@ def run_study(n_scenarios: int = 100, methods: Sequence[str] = ("M1", "M2", "M3"
     seed : int
         Study seed; scenario ``i`` is ``random_scenario("comparison", scenario_seed(seed, i))``.
     out : path
-        Directory of ``records.jsonl``.
+        Directory of ``records.jsonl``.  It is locked while the study runs.
     workers : int, optional
         Local processes (default: the number of CPUs); 1 runs in this process.
     dask : str or distributed.Client, optional
-        Address ``tcp://HOST:PORT`` of a Dask scheduler (or a Client): run there instead.
+        Address ``SCHEME://HOST:PORT`` of a Dask scheduler (e.g. ``tcp://10.0.0.5:8786``),
+        or a Client: run there instead.
     force : bool
         Recompute records that already exist.
     profile : {"quick", "full"}
         Fidelity of the planners (horizons, resolutions).
+
+    Returns
+    -------
+    list of dict
+        One record per (method, scenario).
+
+    Raises
+    ------
+    ScenarioError
+        Bad parameters; ``out`` in use by another study (``"in use by process N"``); the
+        Dask scheduler cannot be reached; a record cannot be appended (the file is left as
+        it was before that record).
+    Interrupted
+        SIGINT or SIGTERM arrived (called from the main thread).  Every record finished by
+        then is saved, the rest is cancelled and the worker processes are ended; a rerun
+        resumes.
+
+    Notes
+    -----
+    From the main thread, SIGINT and SIGTERM are handled by the study while it runs (the
+    previous handlers are restored afterwards; a signal that was ignored stays ignored).  A
+    signal that arrives while a record is being written takes effect once the line is
+    complete, so ``records.jsonl`` never holds a torn line of this study.  Local worker
+    processes ignore SIGINT: a Ctrl-C to the terminal's process group reaches them too.
     """
-    if n_scenarios < 0:
-        raise ScenarioError(f"must be >= 0, got {n_scenarios}", "scenarios")
+    if isinstance(n_scenarios, bool) or not isinstance(n_scenarios, (int, np.integer)) or n_scenarios < 0:
+        raise ScenarioError(f"must be an integer >= 0, got {n_scenarios!r}", "scenarios")
     if profile not in ("quick", "full"):
         raise ScenarioError(f"must be quick or full, got {profile!r}", "profile")
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, (int, np.integer))
+                                or workers < 1):
+        raise ScenarioError(f"must be a positive integer, got {workers!r}", "--workers")
+    if isinstance(dask, str):
+        _dask_address(dask)
     for m in methods:
         _method(m)
     outdir = Path(out)
@@ -251,82 +327,455 @@ def run_study(n_scenarios: int = 100, methods: Sequence[str] = ("M1", "M2", "M3"
         outdir.mkdir(parents=True, exist_ok=True)
     except OSError as e:
         raise ScenarioError(f"cannot create output directory: {e.strerror}", str(outdir)) from None
-    path = outdir / "records.jsonl"
-    tasks = [StudyTask(m, i, seed, profile) for m in methods for i in range(n_scenarios)]
-    done: dict[tuple[str, int], dict[str, Any]] = {}
-    if not force:
-        wanted = {(t.method, t.index): t.inputs_hash() for t in tasks}
-        for r in load_records(outdir):
-            key = (r.get("method"), r.get("scenario"))
-            if wanted.get(key) == r.get("inputs_hash"):
-                done[key] = r
-    todo = [t for t in tasks if (t.method, t.index) not in done]
-    results = dict(done)
-    bar = _progress(len(tasks), len(tasks) - len(todo), quiet)
-    mode = "w" if force else "a"
-    with open(path, mode, encoding="utf-8") as fh:
-        _repair_tail(path, fh)
-
-        def write(rec: dict[str, Any]) -> None:
-            fh.write(json.dumps(rec, allow_nan=False) + "\n")
-            fh.flush()
-            os.fsync(fh.fileno())
-            results[(rec["method"], rec["scenario"])] = rec
-            bar.update(1)
-
+    tasks = [StudyTask(m, i, seed, profile) for m in methods for i in range(int(n_scenarios))]
+    results: dict[tuple[str, int], dict[str, Any]] = {}
+    with _locked(outdir), _SignalGuard() as guard:
         try:
-            for rec in _execute(todo, workers, dask):
-                write(rec)
-        finally:
-            bar.close()
+            _run(tasks, results, outdir, guard, workers=workers, dask=dask, force=force, quiet=quiet)
+        except _Stop:
+            pass
+        if guard.signum is not None:  # also a signal that came after the last record
+            how = "rerun without force to resume" if force else "rerun the same command to resume"
+            raise Interrupted(f"interrupted: {len(results)} of {len(tasks)} records saved; {how}",
+                              len(results), len(tasks))
     return sorted(results.values(), key=lambda r: (r["method"], r["scenario"]))
 
 
-def _repair_tail(path: Path, fh) -> None:
-    """A study killed mid-write may leave a torn last line: end it so new records start clean."""
-    if path.exists() and path.stat().st_size:
-        with open(path, "rb") as r:
-            r.seek(-1, os.SEEK_END)
-            if r.read(1) != b"\n":
-                fh.write("\n")
-
-
-def _execute(tasks: list[StudyTask], workers: int | None, dask: Any) -> Iterable[dict[str, Any]]:
-    if not tasks:
-        return
-    if dask is not None:
-        yield from _execute_dask(tasks, dask)
-        return
-    n = workers or os.cpu_count() or 1
-    if n <= 1:
-        for t in tasks:
-            yield run_task(t)
-        return
-    import multiprocessing as mp
-
-    with ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("spawn")) as ex:
-        futs = [ex.submit(run_task, t) for t in tasks]
-        try:
-            for f in as_completed(futs):
-                yield f.result()
-        except BaseException:
-            for f in futs:
-                f.cancel()
-            raise
-
-
-def _execute_dask(tasks: list[StudyTask], dask: Any) -> Iterable[dict[str, Any]]:
-    from distributed import Client, as_completed as das_completed
-
-    client = dask if isinstance(dask, Client) else Client(dask, timeout="20s")
+def _run(tasks: list[StudyTask], results: dict[tuple[str, int], dict[str, Any]], outdir: Path,
+         guard: "_SignalGuard", *, workers: int | None, dask: Any, force: bool, quiet: bool) -> None:
+    """Keep the matching records of ``outdir`` in ``results``, compute the others and append
+    them as they come; on :class:`_Stop` append those finished meanwhile, then re-raise."""
+    if not force:
+        wanted = {(t.method, t.index): t.inputs_hash() for t in tasks}
+        for r in load_records(outdir):
+            key = (r["method"], r["scenario"])
+            if wanted.get(key) == r.get("inputs_hash"):
+                results[key] = r
+    todo = [t for t in tasks if (t.method, t.index) not in results]
+    bar = _progress(len(tasks), len(tasks) - len(todo), quiet)
     try:
-        futs = client.map(run_task, tasks, pure=False)
+        with guard.deferred():
+            records = _RecordsFile(outdir / "records.jsonl", truncate=force)
         try:
-            for f in das_completed(futs):
-                yield f.result()
-        except BaseException:
-            client.cancel(futs)
-            raise
+            def write(rec: dict[str, Any]) -> None:
+                line = (json.dumps(rec, allow_nan=False) + "\n").encode("utf-8")
+                with guard.deferred():  # a signal waits until the line is whole
+                    records.append(line)
+                    results[(rec["method"], rec["scenario"])] = rec
+                    bar.update(1)
+
+            runner = _runner(todo, workers, dask)
+            try:
+                runner.start()
+                for rec in runner:
+                    write(rec)
+            except _Stop:
+                for rec in runner.stop():
+                    write(rec)
+                raise
+            finally:
+                runner.close()
+        finally:
+            records.close()
     finally:
-        if client is not dask:
-            client.close()
+        bar.close()
+
+
+# -- records file ---------------------------------------------------------------------------
+class _RecordsFile:
+    """``records.jsonl`` opened for appending whole lines.
+
+    A study killed mid-write may have left a torn last line: it is ended with a newline so
+    that new records start clean (the torn line is skipped when loading).
+    """
+
+    def __init__(self, path: Path, truncate: bool = False):
+        self.path = path
+        flags = os.O_WRONLY | os.O_CREAT | os.O_APPEND | (os.O_TRUNC if truncate else 0)
+        try:
+            self.fd = os.open(path, flags, 0o666)
+        except OSError as e:
+            raise ScenarioError(f"cannot open records for writing: {e.strerror}", str(path)) from None
+        try:
+            size = os.fstat(self.fd).st_size
+            if size and self._last_byte(size) != b"\n":
+                self.append(b"\n")
+        except BaseException:
+            os.close(self.fd)
+            raise
+
+    def _last_byte(self, size: int) -> bytes:
+        with open(self.path, "rb") as r:
+            r.seek(size - 1)
+            return r.read(1)
+
+    def append(self, data: bytes) -> None:
+        """Append ``data`` and sync it; on failure truncate back to the size before and raise.
+
+        Raises
+        ------
+        ScenarioError
+            The write or sync failed (a full disk, ``ulimit -f``); the file is as it was.
+        """
+        size = os.fstat(self.fd).st_size
+        try:
+            _write_all(self.fd, data)
+            os.fsync(self.fd)
+        except OSError as e:
+            try:
+                os.ftruncate(self.fd, size)
+            except OSError:
+                pass
+            raise ScenarioError(f"cannot append a record: {e.strerror or e}; the file is kept as it was",
+                                str(self.path)) from e
+
+    def close(self) -> None:
+        os.close(self.fd)
+
+
+def _write_all(fd: int, data: bytes) -> None:
+    """``os.write`` until all of ``data`` is written (a write may be short near a size limit)."""
+    view = memoryview(data)
+    while view:
+        view = view[os.write(fd, view):]
+
+
+# -- the lock on the output directory -------------------------------------------------------
+@contextmanager
+def _locked(outdir: Path) -> Iterator[None]:
+    """Hold an exclusive ``flock`` on ``OUT/.lock`` (holding the PID) for the block.
+
+    The kernel drops the lock when the holder exits, however it exits: a lock file left by
+    a killed study does not block the next one.
+
+    Raises
+    ------
+    ScenarioError
+        Another process holds the lock (``"in use by process N"``).
+    """
+    if fcntl is None:  # not POSIX: no lock
+        yield
+        return
+    path = outdir / ".lock"
+    try:
+        fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o666)
+    except OSError as e:
+        raise ScenarioError(f"cannot create the lock file: {e.strerror}", str(path)) from None
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise ScenarioError(f"in use by process {_lock_holder(fd)}; wait for that study to end or choose "
+                                f"another output directory", str(outdir)) from None
+        try:
+            try:
+                os.ftruncate(fd, 0)
+                os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
+            except OSError:  # the lock holds without the PID
+                pass
+            yield
+        finally:
+            try:
+                os.ftruncate(fd, 0)
+            except OSError:
+                pass
+            fcntl.flock(fd, fcntl.LOCK_UN)
+    finally:
+        os.close(fd)
+
+
+def _lock_holder(fd: int) -> str:
+    """PID written in a lock file by its holder (who may be a moment from writing it)."""
+    for _ in range(20):
+        try:
+            pid = os.pread(fd, 32, 0).decode("ascii", "replace").strip()
+        except OSError:
+            break
+        if pid.isdigit():
+            return pid
+        time.sleep(0.01)
+    return "(unknown)"
+
+
+# -- signals --------------------------------------------------------------------------------
+class _Stop(BaseException):
+    """Raised in the main thread by the study's SIGINT/SIGTERM handler (not an Exception, so
+    that a planner's ``except Exception`` does not swallow it)."""
+
+
+class _SignalGuard:
+    """SIGINT and SIGTERM handlers for the duration of a ``with`` block (main thread only).
+
+    The first signal sets :attr:`signum` and raises :class:`_Stop`, unless the code is in
+    a :meth:`deferred` block: then it is raised when the block ends.  Later signals are
+    noted only, so the cleanup that follows the first one is not cut short (``timeout``
+    and a terminal may deliver the same signal twice).
+    """
+
+    SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+    def __init__(self) -> None:
+        self.signum: int | None = None
+        self._depth = 0
+        self._pending = False
+        self._old: dict[int, Any] = {}
+
+    def __enter__(self) -> "_SignalGuard":
+        if threading.current_thread() is threading.main_thread():
+            for s in self.SIGNALS:
+                old = signal.getsignal(s)
+                if old is signal.SIG_IGN or old is None:  # ignored (nohup, `cmd &`) or not ours to replace
+                    continue
+                self._old[s] = old
+                signal.signal(s, self._handle)
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        for s, old in self._old.items():
+            signal.signal(s, old)
+        self._old.clear()
+
+    def _handle(self, signum: int, frame: Any) -> None:
+        if self.signum is not None:
+            return
+        self.signum = signum
+        if self._depth:
+            self._pending = True
+        else:
+            raise _Stop(signum)
+
+    @contextmanager
+    def deferred(self) -> Iterator[None]:
+        """A block a signal does not cut: a signal that arrives in it takes effect at its end."""
+        self._depth += 1
+        try:
+            yield
+        finally:
+            self._depth -= 1
+        if self._pending and not self._depth:
+            self._pending = False
+            raise _Stop(self.signum)
+
+
+def _worker_init() -> None:
+    """Initializer of the local worker processes: SIGINT is the main process' business.
+
+    The workers start with SIGINT and SIGTERM blocked (see :meth:`_LocalPool.start`), so a
+    Ctrl-C to the process group while they import is held; it is dropped here, and
+    SIGTERM is unblocked with its default action (the worker ends quietly).
+    """
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if hasattr(signal, "pthread_sigmask"):
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
+
+
+@contextmanager
+def _signals_blocked() -> Iterator[None]:
+    """Block SIGINT and SIGTERM in this thread (inherited by the processes it starts)."""
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+# -- executors ------------------------------------------------------------------------------
+class _Runner:
+    """Where the tasks run.  ``start()``, then iterate over finished records; on an interrupt
+    ``stop()`` cancels what is left and returns the records finished but not yet taken;
+    ``close()`` always."""
+
+    def __init__(self, tasks: list[StudyTask]):
+        self.tasks = tasks
+
+    def start(self) -> None:
+        pass
+
+    def __iter__(self) -> Iterator[dict[str, Any]]:
+        for t in self.tasks:
+            yield run_task(t)
+
+    def stop(self) -> list[dict[str, Any]]:
+        return []
+
+    def close(self) -> None:
+        pass
+
+
+class _LocalPool(_Runner):
+    """Spawned worker processes (a ProcessPoolExecutor)."""
+
+    def __init__(self, tasks: list[StudyTask], n: int):
+        super().__init__(tasks)
+        self.n = min(n, len(tasks))
+        self.ex: ProcessPoolExecutor | None = None
+        self.futs: list[Future] = []
+        self.taken: set[Future] = set()
+
+    def start(self) -> None:
+        import multiprocessing as mp
+
+        self.ex = ProcessPoolExecutor(max_workers=self.n, mp_context=mp.get_context("spawn"),
+                                      initializer=_worker_init)
+        with _signals_blocked():  # the workers are started by submit
+            for t in self.tasks:
+                self.futs.append(self.ex.submit(run_task, t))
+
+    def __iter__(self) -> Iterator[dict[str, Any]]:
+        for f in as_completed(self.futs):
+            self.taken.add(f)
+            if isinstance(f.exception(), BrokenProcessPool):
+                time.sleep(0.5)  # a signal to the process group ended the workers: let its handler run here
+            yield f.result()
+
+    def stop(self) -> list[dict[str, Any]]:
+        done = [f for f in self.futs if f not in self.taken and f.done() and not f.cancelled()
+                and f.exception() is None]
+        self._end()
+        return [f.result() for f in done]
+
+    def close(self) -> None:
+        if self.ex is None:
+            return
+        if all(f.done() for f in self.futs):
+            self.ex.shutdown(wait=True)
+        else:  # an error or an interrupt: nothing more is wanted from the workers
+            self._end()
+
+    def _end(self) -> None:
+        ex = self.ex
+        if ex is None:
+            return
+        self.ex = None
+        procs = list((ex._processes or {}).values())
+        manager = ex._executor_manager_thread
+        ex.shutdown(wait=False, cancel_futures=True)
+        for p in procs:
+            try:
+                p.kill()
+            except (OSError, ValueError):
+                pass
+        for p in procs:
+            p.join(timeout=5)
+        if manager is not None:
+            manager.join(timeout=5)
+
+
+class _DaskRunner(_Runner):
+    """A Dask cluster, given by the address of its scheduler or by a Client."""
+
+    def __init__(self, tasks: list[StudyTask], dask: Any):
+        super().__init__(tasks)
+        self.dask = dask
+        self.client: Any = None
+        self.own = False
+        self.futs: list[Any] = []
+        self.taken: set[str] = set()
+
+    def start(self) -> None:
+        from distributed import Client
+
+        if isinstance(self.dask, Client):
+            self.client = self.dask
+        else:
+            self.client = _connect(self.dask)
+            self.own = True
+        self.futs = self.client.map(run_task, self.tasks, pure=False)
+
+    def __iter__(self) -> Iterator[dict[str, Any]]:
+        from distributed import as_completed as das_completed
+
+        for f in das_completed(self.futs):
+            self.taken.add(f.key)
+            yield f.result()
+
+    def stop(self) -> list[dict[str, Any]]:
+        done = [f for f in self.futs if f.key not in self.taken and f.status == "finished"]
+        self._cancel()
+        recs = []
+        deadline = time.monotonic() + 10.0
+        for f in done:
+            try:
+                recs.append(f.result(timeout=max(0.1, deadline - time.monotonic())))
+            except Exception:  # lost with its worker, or the scheduler is gone: recomputed on resume
+                pass
+        return recs
+
+    def close(self) -> None:
+        try:
+            if self.client is not None and any(f.status == "pending" for f in self.futs):
+                self._cancel()
+        finally:
+            if self.own and self.client is not None:
+                self.client.close()
+            self.client = None
+
+    def _cancel(self) -> None:
+        rest = [f for f in self.futs if f.status != "finished"]
+        if rest and self.client is not None:
+            try:
+                self.client.cancel(rest)
+            except Exception:  # the scheduler is gone: nothing is left to cancel
+                pass
+
+
+def _runner(tasks: list[StudyTask], workers: int | None, dask: Any) -> _Runner:
+    if not tasks:
+        return _Runner(tasks)
+    if dask is not None:
+        return _DaskRunner(tasks, dask)
+    n = workers or os.cpu_count() or 1
+    return _LocalPool(tasks, n) if n > 1 else _Runner(tasks)
+
+
+#: Seconds to wait for a Dask scheduler on this machine, and elsewhere.
+_DASK_TIMEOUT_LOCAL, _DASK_TIMEOUT = 3, 15
+
+
+def _dask_address(address: str) -> tuple[str, str]:
+    """(scheme, host) of a scheduler address, or ScenarioError naming ``--dask``.
+
+    Accepted as distributed does: ``SCHEME://HOST:PORT`` with a scheme distributed knows
+    (``tcp``, ``tls``, ``ws``, ``wss``, ``ucx``; ``inproc://...`` without a port), or
+    ``HOST:PORT`` for the default scheme (tcp).
+    """
+    try:
+        from distributed.comm.addressing import parse_address, parse_host_port
+        from distributed.comm.registry import backends
+    except ImportError:
+        raise ScenarioError("needs the distributed package: pip install 'uavtraj[dask]'", "--dask") from None
+    form = "give SCHEME://HOST:PORT, e.g. tcp://127.0.0.1:8786"
+    scheme, loc = parse_address(address.strip())
+    if scheme not in backends:
+        raise ScenarioError(f"unknown scheme {scheme!r} in {address!r}; {form} (schemes: "
+                            f"{', '.join(sorted(backends))})", "--dask")
+    if scheme == "inproc":
+        if not loc:
+            raise ScenarioError(f"{address!r} names no scheduler; {form}", "--dask")
+        return scheme, loc
+    try:
+        host, port = parse_host_port(loc)
+    except ValueError:
+        raise ScenarioError(f"{address!r} is not a scheduler address; {form}", "--dask") from None
+    if not host or not 0 < port < 65536:
+        raise ScenarioError(f"{address!r} is not a scheduler address; {form}", "--dask")
+    return scheme, host
+
+
+def _connect(dask: Any) -> Any:
+    """A Client of the scheduler at address ``dask`` (or of a cluster object)."""
+    from distributed import Client
+
+    timeout = _DASK_TIMEOUT
+    if isinstance(dask, str):
+        _, host = _dask_address(dask)
+        if host in ("localhost", "127.0.0.1", "::1", "[::1]") or host.startswith("127."):
+            timeout = _DASK_TIMEOUT_LOCAL
+    try:
+        return Client(dask, timeout=f"{timeout}s")
+    except (OSError, TimeoutError, ValueError, RuntimeError, ImportError) as e:  # CommClosedError is an OSError
+        raise ScenarioError(f"no Dask scheduler answers at {dask} ({e}); start one (`dask scheduler`) or check "
+                            f"the address", "--dask") from None
