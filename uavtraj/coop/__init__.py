@@ -15,22 +15,27 @@ with loiter circles, collision constraints, planning order, rescue plan, 7.4),
 :mod:`~uavtraj.coop.simulation` (the mission simulated to the end).
 """
 
-from .bayes import (
-    alpha_from_accuracy,
-    likelihood_ratios,
-    update,
-    update_attack,
-    update_detection,
-    update_no_detection,
-    update_no_detection_printed,
-)
-from .assignment import DEFAULT_CLASSES, UAVClass, check_expertise, combined_cost, sequential_assignment
-from .information import Grid, InformationBase, UAVState
-from .mission import MissionSpec, default_mission, mission_from_scenario, mission_to_scenario
-from .paths import PathPlanner
-from .simulation import MissionResult, simulate
-from .tasks import Thresholds
-from .trajectory import Limits, Plan, TrajectoryConfig, sequential_planning, solve_plan
+from typing import TYPE_CHECKING
+
+from .._lazy import lazy_exports
+
+if TYPE_CHECKING:  # imported on first use (see uavtraj._lazy)
+    from .bayes import (
+        alpha_from_accuracy,
+        likelihood_ratios,
+        update,
+        update_attack,
+        update_detection,
+        update_no_detection,
+        update_no_detection_printed,
+    )
+    from .assignment import DEFAULT_CLASSES, UAVClass, check_expertise, combined_cost, sequential_assignment
+    from .information import Grid, InformationBase, UAVState
+    from .mission import MissionSpec, default_mission, mission_from_scenario, mission_to_scenario
+    from .paths import PathPlanner
+    from .simulation import MissionResult, simulate
+    from .tasks import Thresholds
+    from .trajectory import Limits, Plan, TrajectoryConfig, sequential_planning, solve_plan
 
 __all__ = [
     "alpha_from_accuracy",
@@ -62,3 +67,5 @@ __all__ = [
     "simulate",
     "solve_plan",
 ]
+
+__getattr__, __dir__ = lazy_exports(__name__, __file__)

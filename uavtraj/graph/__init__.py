@@ -11,15 +11,20 @@
 * :mod:`~uavtraj.graph.orlib` — reader of the OR-Library RCSP test problems.
 """
 
-from .costs import RULES, assign_costs, edge_segments, risk_integral, segment_threat_cost
-from .extended import containing_cell, extended_graph
-from .lclr import LCLRResult, brute_force_lclr, lclr_arrays, lclr_path, lclr_solve, pareto_front
-from .orlib import read_rcsp
-from .planners import GraphPlan, fictitious_sites, visibility_plan, voronoi_plan
-from .refine import Path3DResult, RefineResult, path_3d, polyline_cost, refine_path
-from .search import backward_dp, dijkstra_path, dp_path, printed_dp, printed_dp_counterexample
-from .visibility import threat_polygons, visibility_graph
-from .voronoi import bounded_voronoi, cell_area, node_xy, unbounded_voronoi, voronoi_residuals
+from typing import TYPE_CHECKING
+
+from .._lazy import lazy_exports
+
+if TYPE_CHECKING:  # imported on first use (see uavtraj._lazy)
+    from .costs import RULES, assign_costs, edge_segments, risk_integral, segment_threat_cost
+    from .extended import containing_cell, extended_graph
+    from .lclr import LCLRResult, brute_force_lclr, lclr_arrays, lclr_path, lclr_solve, pareto_front
+    from .orlib import read_rcsp
+    from .planners import GraphPlan, fictitious_sites, visibility_plan, voronoi_plan
+    from .refine import Path3DResult, RefineResult, path_3d, polyline_cost, refine_path
+    from .search import backward_dp, dijkstra_path, dp_path, printed_dp, printed_dp_counterexample
+    from .visibility import threat_polygons, visibility_graph
+    from .voronoi import bounded_voronoi, cell_area, node_xy, unbounded_voronoi, voronoi_residuals
 
 __all__ = [
     "GraphPlan",
@@ -58,3 +63,5 @@ __all__ = [
     "voronoi_plan",
     "voronoi_residuals",
 ]
+
+__getattr__, __dir__ = lazy_exports(__name__, __file__)

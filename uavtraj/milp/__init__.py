@@ -10,14 +10,19 @@
   leave a pocket among boxes (why Example 2's look-ahead is trapped).
 """
 
-from ._highs import SolveOutcome, SolverOptions, SparseMilp, solve
-from .basin import Basin, one_norm_basin
-from .examples import example_1, example_2
-from .fixed import (FixedHorizonConfig, FixedHorizonPlan, MinimumHorizon, Mission, compare_formulations,
-                    minimum_horizon, plan_fixed_horizon, threat_rects)
-from .model import Disjunction, MilpBuilder
-from .problem import ProblemSolution, TrajectoryProblem
-from .rhc import RecedingHorizonPlanner, RhcConfig, RhcResult, StepRecord, plan_receding, turn_accel_limit
+from typing import TYPE_CHECKING
+
+from .._lazy import lazy_exports
+
+if TYPE_CHECKING:  # imported on first use (see uavtraj._lazy)
+    from ._highs import SolveOutcome, SolverOptions, SparseMilp, solve
+    from .basin import Basin, one_norm_basin
+    from .examples import example_1, example_2
+    from .fixed import (FixedHorizonConfig, FixedHorizonPlan, MinimumHorizon, Mission, compare_formulations,
+                        minimum_horizon, plan_fixed_horizon, threat_rects)
+    from .model import Disjunction, MilpBuilder
+    from .problem import ProblemSolution, TrajectoryProblem
+    from .rhc import RecedingHorizonPlanner, RhcConfig, RhcResult, StepRecord, plan_receding, turn_accel_limit
 
 __all__ = [
     "Basin",
@@ -47,3 +52,5 @@ __all__ = [
     "threat_rects",
     "turn_accel_limit",
 ]
+
+__getattr__, __dir__ = lazy_exports(__name__, __file__)
