@@ -22,6 +22,10 @@ When both ends lie on the same side of the foot, :math:`c^3` is divided out
 analytically, so the formula stays exact down to :math:`c = 0` (where it becomes
 :math:`\tfrac13(t_1^{-3}-t_2^{-3})`).  Everything works in 2D or 3D.
 
+Every coordinate, strength and speed must be a finite number of magnitude at most
+:data:`~uavtraj.scenario.NUMBER_LIMIT` (speeds at least its inverse); anything else raises
+:class:`~uavtraj.errors.ScenarioError` naming the argument, so the result is never ``nan``.
+
 Examples
 --------
 >>> import numpy as np
@@ -39,6 +43,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from .errors import ScenarioError
+from .scenario import NUMBER_LIMIT, _finite_array, _finite_number
 
 __all__ = [
     "radar_cost",
@@ -61,7 +66,13 @@ def threat_positions(threats: Any, strengths: Any = None) -> tuple[np.ndarray, n
         :class:`~uavtraj.scenario.Scenario` or :class:`~uavtraj.scenario.ThreatArrays`
         Radar positions [km].
     strengths : array_like (M,), optional
-        Radar strengths; default: the threats' own strengths, or 1.
+        Radar strengths (>= 0); default: the threats' own strengths, or 1.
+
+    Raises
+    ------
+    ScenarioError
+        Non-finite, non-numeric or too large (see :data:`~uavtraj.scenario.NUMBER_LIMIT`)
+        positions or strengths, a negative strength, a wrong shape.
     """
     from .scenario import Scenario, Threat, ThreatArrays
 
@@ -70,11 +81,11 @@ def threat_positions(threats: Any, strengths: Any = None) -> tuple[np.ndarray, n
         threats = threats.threat_arrays()
     if isinstance(threats, ThreatArrays):
         pos, own = threats.positions, threats.strengths
-    elif len(threats) and isinstance(threats[0], Threat):
+    elif isinstance(threats, (list, tuple)) and threats and all(isinstance(t, Threat) for t in threats):
         pos = np.array([t.position for t in threats], dtype=float)
         own = np.array([t.strength for t in threats], dtype=float)
     else:
-        pos = np.asarray(threats, dtype=float)
+        pos = _finite_array(threats, "threats", unit=" [km]")
         if pos.size == 0:
             pos = pos.reshape(0, 2)
     pos = np.atleast_2d(pos)
@@ -83,11 +94,12 @@ def threat_positions(threats: Any, strengths: Any = None) -> tuple[np.ndarray, n
     if strengths is None:
         s = own if own is not None else np.ones(len(pos))
     else:
-        s = np.broadcast_to(np.asarray(strengths, dtype=float), (len(pos),)).copy()
-    if not np.all(np.isfinite(pos)):
-        raise ScenarioError("threat positions must be finite", "threats")
-    if np.any(~np.isfinite(s)) or np.any(s < 0):
-        raise ScenarioError("strengths must be finite and >= 0", "strengths")
+        s = _finite_array(strengths, "strengths", low=0.0)
+        try:
+            s = np.broadcast_to(s, (len(pos),)).copy()
+        except ValueError:
+            raise ScenarioError(f"must be one number or one per threat ({len(pos)}), got shape {s.shape}",
+                                "strengths") from None
     return pos, np.asarray(s, dtype=float)
 
 
@@ -117,7 +129,7 @@ def radar_cost(points: Any, threats: Any, strengths: Any = None) -> np.ndarray:
     ndarray (...)
         Cost rate [km^-4]; ``inf`` at a radar.
     """
-    pts = np.asarray(points, dtype=float)
+    pts = _finite_array(points, "points", dims=(2, 3), unit=" [km]")
     pos, s = threat_positions(threats, strengths)
     pts, pos = _match_dims(pts, pos)
     d2 = np.sum((pts[..., None, :] - pos) ** 2, axis=-1)
@@ -194,6 +206,10 @@ def _segment_integral(t1: np.ndarray, t2: np.ndarray, c: np.ndarray, L: np.ndarr
     return np.where(L > 0, out, 0.0)
 
 
+def _speed(speed: Any) -> float:
+    return _finite_number(speed, "speed", low=1.0 / NUMBER_LIMIT, unit=" [km per time unit]")
+
+
 _CHUNK = 1 << 15  # (segment, threat) pairs per block: keeps temporaries in cache
 
 
@@ -221,14 +237,11 @@ def segment_exposure(a: Any, b: Any, threats: Any, strengths: Any = None, speed:
         Exposure; ``inf`` for a segment through (or ending at) a radar of positive
         strength; 0 for zero-length segments.
     """
-    if not np.isfinite(speed) or speed <= 0:
-        raise ScenarioError(f"must be > 0, got {speed}", "speed")
-    A = np.atleast_2d(np.asarray(a, dtype=float))
-    B = np.atleast_2d(np.asarray(b, dtype=float))
-    if A.shape != B.shape or A.ndim != 2 or A.shape[1] not in (2, 3):
-        raise ScenarioError(f"segment ends must both have shape (N, 2|3), got {A.shape} and {B.shape}", "points")
-    if not (np.all(np.isfinite(A)) and np.all(np.isfinite(B))):
-        raise ScenarioError("segment end points must be finite", "points")
+    speed = _speed(speed)
+    A = np.atleast_2d(_finite_array(a, "a", dims=(2, 3), unit=" [km]"))
+    B = np.atleast_2d(_finite_array(b, "b", dims=(2, 3), unit=" [km]"))
+    if A.shape != B.shape or A.ndim != 2:
+        raise ScenarioError(f"segment ends must both have shape (N, 2|3), got {A.shape} and {B.shape}", "b")
     pos, s = threat_positions(threats, strengths)
     A, pos = _match_dims(A, pos)
     B, _ = _match_dims(B, pos)
@@ -295,10 +308,12 @@ def polyline_exposure(points: Any, threats: Any, strengths: Any = None, speed: f
     >>> polyline_exposure([(0, 1), (0, 1)], [(0, 0)])
     0.0
     """
-    pts = np.asarray(points, dtype=float)
-    if pts.ndim != 2 or pts.shape[1] not in (2, 3) or len(pts) == 0:
+    pts = _finite_array(points, "points", dims=(2, 3), unit=" [km]")
+    if pts.ndim != 2 or len(pts) == 0:
         raise ScenarioError(f"points must have shape (N, 2) or (N, 3) with N >= 1, got {pts.shape}", "points")
     if len(pts) == 1:
+        threat_positions(threats, strengths)  # checked all the same
+        _speed(speed)
         return 0.0
     return float(np.sum(segment_exposure(pts[:-1], pts[1:], threats, strengths, speed)))
 
@@ -323,8 +338,10 @@ def three_point_edge_cost(a: Any, b: Any, threats: Any, strengths: Any = None) -
     ndarray (N,)
         [km^-3].
     """
-    A = np.atleast_2d(np.asarray(a, dtype=float))
-    B = np.atleast_2d(np.asarray(b, dtype=float))
+    A = np.atleast_2d(_finite_array(a, "a", dims=(2, 3), unit=" [km]"))
+    B = np.atleast_2d(_finite_array(b, "b", dims=(2, 3), unit=" [km]"))
+    if A.shape != B.shape or A.ndim != 2:
+        raise ScenarioError(f"edge ends must both have shape (N, 2|3), got {A.shape} and {B.shape}", "b")
     L = np.linalg.norm(B - A, axis=1)
     tot = np.zeros(len(A))
     for f in (1 / 6, 1 / 2, 5 / 6):
@@ -338,15 +355,21 @@ def weighted_edge_cost(threat_cost: Any, length: Any, k: float) -> np.ndarray:
     Parameters
     ----------
     threat_cost : array_like
-        :math:`J_{t,i}` (e.g. from :func:`three_point_edge_cost`).
+        :math:`J_{t,i}` (e.g. from :func:`three_point_edge_cost`), >= 0; ``+inf`` (an edge
+        through a radar) is allowed and gives an infinite cost when ``k > 0``.
     length : array_like
-        :math:`J_{f,i} = L_i` [km].
+        :math:`J_{f,i} = L_i` [km], >= 0.
     k : float
         Weight in [0, 1].
     """
-    if not 0.0 <= k <= 1.0:
+    k = _finite_number(k, "k", low=0.0)
+    if k > 1.0:
         raise ScenarioError(f"must lie in [0, 1], got {k}", "k")
-    return k * np.asarray(threat_cost, dtype=float) + (1.0 - k) * np.asarray(length, dtype=float)
+    J = _finite_array(threat_cost, "threat_cost", low=0.0, allow_inf=True, limit=np.inf)
+    L = _finite_array(length, "length", low=0.0, unit=" [km]")
+    if k == 0.0:  # 0 * inf would be nan: an infinite threat cost does not count at k = 0
+        return np.zeros(np.broadcast_shapes(J.shape, L.shape)) + L
+    return k * J + (1.0 - k) * L
 
 
 def quadrature_exposure(points: Any, threats: Any, strengths: Any = None, speed: float = 1.0,
@@ -365,7 +388,9 @@ def quadrature_exposure(points: Any, threats: Any, strengths: Any = None, speed:
     """
     from scipy.integrate import quad
 
-    pts = np.asarray(points, dtype=float)
+    pts = _finite_array(points, "points", dims=(2, 3), unit=" [km]")
+    speed = _speed(speed)
+    rtol = _finite_number(rtol, "rtol", low=0.0, strict=True)
     pos, s = threat_positions(threats, strengths)
     pts, pos = _match_dims(pts, pos)
     total = 0.0
@@ -406,6 +431,11 @@ def theorem1_printed(a: Sequence[float], b: Sequence[float], radar: Sequence[flo
     line (``c - y_i + m x_i = 0``); inaccurate when the segment passes close to a radar.
     Use :func:`polyline_exposure`.
     """
+    a = _finite_array(a, "a", dims=(2, 3), unit=" [km]")
+    b = _finite_array(b, "b", dims=(2, 3), unit=" [km]")
+    radar = _finite_array(radar, "radar", dims=(2, 3), unit=" [km]")
+    strength = _finite_number(strength, "strength", low=0.0)
+    speed = _speed(speed)
     (x1, y1), (x2, y2) = sorted([tuple(map(float, a[:2])), tuple(map(float, b[:2]))])
     xi, yi = map(float, radar[:2])
     if x1 == x2:

@@ -7,6 +7,11 @@ a :class:`~uavtraj.scenario.Scenario`, a sequence of
 time ``t`` [s] the moving, shrinking and pop-up threats of 5.7 are evaluated at that
 instant.
 
+Inputs: every position, height, distance, time and parameter must be a finite number (not
+a boolean, not a string) of magnitude at most :data:`~uavtraj.scenario.NUMBER_LIMIT`;
+anything else raises :class:`~uavtraj.errors.ScenarioError` naming the argument, so a
+``nan`` never comes back as a probability.
+
 Distances: ``d`` in (5.2.2) is the slant range from the radar to the UAV and ``h`` the
 UAV's height above the radar, so ``arcsin(h/d)`` is the elevation angle (computed as
 ``arctan2(h, ground range)``, which is the same for ``d > 0`` and defined at ``d = 0``).
@@ -29,7 +34,7 @@ from typing import Any
 import numpy as np
 
 from .errors import ScenarioError
-from .scenario import Scenario, Threat, ThreatArrays
+from .scenario import Scenario, Threat, ThreatArrays, _finite_array, _finite_number
 
 __all__ = [
     "RiskModel",
@@ -90,15 +95,16 @@ class RiskModel:
     s_co: float = 0.2
 
     def __post_init__(self) -> None:
-        for name in ("sk1", "sk2", "sk3", "reference_range", "s_cr", "s_sur", "s_co", "d_co", "inner_fraction"):
-            v = getattr(self, name)
-            if not np.isfinite(v) or v < 0:
-                raise ScenarioError(f"must be finite and >= 0, got {v}", f"RiskModel.{name}")
-        if self.reference_range == 0:
-            raise ScenarioError("must be > 0 [km]", "RiskModel.reference_range")
+        for name in ("sk1", "sk2", "sk3", "s_cr", "s_sur", "s_co", "d_co", "inner_fraction"):
+            object.__setattr__(self, name, _finite_number(getattr(self, name), f"RiskModel.{name}", low=0.0))
+        object.__setattr__(self, "reference_range", _finite_number(self.reference_range, "RiskModel.reference_range",
+                                                                   low=0.0, strict=True, unit=" [km]"))
         for name in ("gamma", "h_cr"):
-            if not np.isfinite(getattr(self, name)):
-                raise ScenarioError("must be finite", f"RiskModel.{name}")
+            object.__setattr__(self, name, _finite_number(getattr(self, name), f"RiskModel.{name}"))
+        if self.h_sur is not None:
+            object.__setattr__(self, "h_sur", _finite_number(self.h_sur, "RiskModel.h_sur", unit=" [km]"))
+        if not isinstance(self.scale_softness, (bool, np.bool_)):
+            raise ScenarioError(f"must be True or False, got {self.scale_softness!r}", "RiskModel.scale_softness")
 
     def softness(self, ranges: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """``(sk1, sk2)`` for SAMs of the given ranges [km]."""
@@ -130,11 +136,15 @@ def soft_step(x: Any, x0: Any, s: Any) -> np.ndarray:
     ndarray
         Values in [0, 1], increasing in ``x``.
     """
-    x = np.asarray(x, dtype=float)
-    s = np.asarray(s, dtype=float)
-    if np.any(s < 0):
-        raise ScenarioError("softness must be >= 0", "s")
-    u = x - np.asarray(x0, dtype=float)
+    x = _finite_array(x, "x")
+    x0 = _finite_array(x0, "x0")
+    s = _finite_array(s, "s", low=0.0)
+    return _soft_step(x, x0, s)
+
+
+def _soft_step(x: np.ndarray, x0: Any, s: Any) -> np.ndarray:
+    """:func:`soft_step` on arrays already checked."""
+    u = x - x0
     den = np.hypot(s, u)
     with np.errstate(invalid="ignore", divide="ignore"):
         r = np.where(den > 0, u / np.where(den > 0, den, 1.0), 0.0)
@@ -143,10 +153,13 @@ def soft_step(x: Any, x0: Any, s: Any) -> np.ndarray:
 
 def as_threat_arrays(threats: Any, t: float = 0.0) -> ThreatArrays:
     """Threats (scenario, sequence of :class:`Threat`, or arrays) active at time ``t`` [s]."""
-    if isinstance(threats, ThreatArrays):
+    if isinstance(threats, ThreatArrays):  # checked when it was made
         return threats
     if isinstance(threats, Scenario):
         return threats.threat_arrays(t)
+    if not isinstance(threats, (list, tuple)):
+        raise ScenarioError(f"must be a Scenario, a list of Threat objects or ThreatArrays, got "
+                            f"{type(threats).__name__}", "threats")
     threats = list(threats)
     if threats and not all(isinstance(th, Threat) for th in threats):
         raise ScenarioError("threats must be Threat objects, a Scenario or ThreatArrays", "threats")
@@ -154,14 +167,19 @@ def as_threat_arrays(threats: Any, t: float = 0.0) -> ThreatArrays:
 
 
 def _points3(points: Any, altitude: float | None) -> np.ndarray:
-    p = np.asarray(points, dtype=float)
+    p = _finite_array(points, "points", dims=(2, 3), unit=" [km]")
     if p.shape[-1] == 2:
         if altitude is None:
             raise ScenarioError("2D points need an altitude [km] (pass altitude=...)", "points")
-        p = np.concatenate([p, np.full(p.shape[:-1] + (1,), float(altitude))], axis=-1)
-    if p.shape[-1] != 3:
-        raise ScenarioError(f"points must have shape (..., 2) or (..., 3), got {p.shape}", "points")
+        alt = _finite_number(altitude, "altitude", unit=" [km]")
+        p = np.concatenate([p, np.full(p.shape[:-1] + (1,), alt)], axis=-1)
     return p
+
+
+def _model(model: Any) -> "RiskModel":
+    if not isinstance(model, RiskModel):
+        raise ScenarioError(f"must be a RiskModel, got {type(model).__name__}", "model")
+    return model
 
 
 def hit_probability(points: Any, threats: Any, t: float = 0.0, model: RiskModel = DEFAULT_MODEL,
@@ -188,8 +206,10 @@ def hit_probability(points: Any, threats: Any, t: float = 0.0, model: RiskModel 
     -------
     ndarray (..., M)
     """
-    ta = as_threat_arrays(threats, t)
+    t = _finite_number(t, "t", unit=" [s]")
+    model = _model(model)
     p = _points3(points, altitude)
+    ta = as_threat_arrays(threats, t)
     if len(ta) == 0:
         return np.zeros(p.shape[:-1] + (0,))
     diff = p[..., None, :] - ta.positions
@@ -200,9 +220,9 @@ def hit_probability(points: Any, threats: Any, t: float = 0.0, model: RiskModel 
     sk1, sk2 = model.softness(ta.ranges)
     R = ta.ranges
     return (
-        (1.0 - soft_step(d, R, sk1))
-        * soft_step(d, model.inner_fraction * R, sk2)
-        * soft_step(elev, model.gamma, model.sk3)
+        (1.0 - _soft_step(d, R, sk1))
+        * _soft_step(d, model.inner_fraction * R, sk2)
+        * _soft_step(elev, model.gamma, model.sk3)
     )
 
 
@@ -230,7 +250,7 @@ def crash_probability(h: Any, h_cr: float = DEFAULT_MODEL.h_cr, s_cr: float = DE
     h_cr, s_cr : float
         Critical height and softness.
     """
-    return 1.0 - soft_step(h, h_cr, s_cr)
+    return 1.0 - _soft_step(_finite_array(h, "h"), _finite_number(h_cr, "h_cr"), _finite_number(s_cr, "s_cr", low=0.0))
 
 
 def survival_risk(h: Any, h_sur: float | None, s_sur: float = 1.0) -> np.ndarray:
@@ -239,10 +259,11 @@ def survival_risk(h: Any, h_sur: float | None, s_sur: float = 1.0) -> np.ndarray
     The thesis describes it as "similar to the crash probability" without a formula;
     this is that mirror image.  ``h_sur=None`` gives zeros.
     """
-    h = np.asarray(h, dtype=float)
+    h = _finite_array(h, "h")
+    s_sur = _finite_number(s_sur, "s_sur", low=0.0)
     if h_sur is None:
         return np.zeros_like(h)
-    return soft_step(h, h_sur, s_sur)
+    return _soft_step(h, _finite_number(h_sur, "h_sur"), s_sur)
 
 
 def collision_probability(D: Any, d_co: float = DEFAULT_MODEL.d_co, s_co: float = DEFAULT_MODEL.s_co) -> np.ndarray:
@@ -256,7 +277,7 @@ def collision_probability(D: Any, d_co: float = DEFAULT_MODEL.d_co, s_co: float 
     d_co, s_co : float
         Safety distance and softness [km].
     """
-    return 1.0 - soft_step(D, d_co, s_co)
+    return 1.0 - _soft_step(_finite_array(D, "D"), _finite_number(d_co, "d_co"), _finite_number(s_co, "s_co", low=0.0))
 
 
 def overall_risk(points: Any, threats: Any, *, others: Any = None, t: float = 0.0,
@@ -287,12 +308,14 @@ def overall_risk(points: Any, threats: Any, *, others: Any = None, t: float = 0.
         Values in [0, 1].
     """
     p = _points3(points, altitude)
+    model = _model(model)
     keep = np.prod(1.0 - hit_probability(p, threats, t, model), axis=-1)
-    keep = keep * (1.0 - crash_probability(p[..., 2], model.h_cr, model.s_cr))
-    keep = keep * (1.0 - survival_risk(p[..., 2], model.h_sur, model.s_sur))
+    keep = keep * _soft_step(p[..., 2], model.h_cr, model.s_cr)
+    if model.h_sur is not None:
+        keep = keep * (1.0 - _soft_step(p[..., 2], model.h_sur, model.s_sur))
     if others is not None:
-        o = np.asarray(others, dtype=float).reshape(-1, 3)
+        o = _finite_array(others, "others", dims=(3,), unit=" [km]").reshape(-1, 3)
         if len(o):
             D = np.linalg.norm(p[..., None, :] - o, axis=-1)
-            keep = keep * np.prod(1.0 - collision_probability(D, model.d_co, model.s_co), axis=-1)
+            keep = keep * np.prod(_soft_step(D, model.d_co, model.s_co), axis=-1)
     return np.clip(1.0 - keep, 0.0, 1.0)

@@ -112,9 +112,10 @@ def _describe(value: Any) -> str:
 
 def _bounds_text(low: float | None, strict: bool, limit: float, unit: str) -> str:
     if low is None:
-        return f"a finite number of magnitude <= {limit:g}{unit}"
+        return f"a finite number of magnitude <= {limit:g}{unit}" if math.isfinite(limit) else f"a finite number{unit}"
     op = ">" if strict else ">="
-    return f"a number {op} {low:g} and <= {limit:g}{unit}"
+    return f"a number {op} {low:g} and <= {limit:g}{unit}" if math.isfinite(limit) else \
+        f"a finite number {op} {low:g}{unit}"
 
 
 def _finite_number(value: Any, name: str, *, limit: float = NUMBER_LIMIT, low: float | None = None,
@@ -147,8 +148,8 @@ def _finite_array(value: Any, name: str, *, dims: tuple[int, ...] | None = None,
     Accepted: numbers (not booleans, not strings) in any nesting that NumPy can turn into a
     regular array, each finite, of magnitude ``<= limit`` and, with ``low``, ``>= low``;
     ``allow_inf`` lets ``+inf`` through (e.g. the cost of an unusable edge).  With ``dims``
-    the last axis must have one of those lengths (points ``(..., 2|3)``).  The message gives
-    the index of the first bad entry.
+    the last axis must have one of those lengths (points ``(..., 2|3)``).  The error's field
+    is ``name[i]`` for the first bad entry (row ``i`` of an array of points).
     """
     try:
         arr = np.asarray(value)
@@ -176,14 +177,15 @@ def _finite_array(value: Any, name: str, *, dims: tuple[int, ...] | None = None,
             bad |= arr < low
     if bad.any():
         k = int(np.flatnonzero(bad.ravel())[0])
-        idx = np.unravel_index(k, arr.shape)
-        where = "" if arr.ndim == 0 else f" at index {idx[0] if arr.ndim == 1 else tuple(int(i) for i in idx)}"
-        if low is not None:
-            what = f"numbers >= {low:g} and <= {limit:g}"
-        elif allow_inf:
-            what = f"finite (or +inf) numbers of magnitude <= {limit:g}"
-        else:
-            what = f"finite numbers of magnitude <= {limit:g}"
+        idx = tuple(int(i) for i in np.unravel_index(k, arr.shape))
+        where = f" at index {idx}" if arr.ndim > 1 else ""
+        if arr.ndim:
+            name = f"{name}[{idx[0]}]"
+        parts = [] if low is None else [f">= {low:g}"]
+        if math.isfinite(limit):
+            parts.append(f"<= {limit:g}" if parts else f"of magnitude <= {limit:g}")
+        what = ("finite (or +inf) numbers" if allow_inf else "finite numbers") + "".join(
+            f" {'and ' if i else ''}{q}" for i, q in enumerate(parts))
         raise ScenarioError(f"must hold {what}{unit}; got {arr.ravel()[k]:g}{where}", name)
     return arr
 
@@ -546,13 +548,23 @@ class ThreatArrays:
         rows = [(i, th) for i, th in enumerate(threats) if th.is_active(t)]
         if not rows:
             z = np.zeros(0)
-            return cls(np.zeros((0, 3)), z, z.copy(), np.zeros(0, dtype=int))
-        return cls(
-            positions=np.array([th.position_at(t) for _, th in rows], dtype=float),
-            ranges=np.array([th.range_at(t) for _, th in rows], dtype=float),
-            strengths=np.array([th.strength for _, th in rows], dtype=float),
-            index=np.array([i for i, _ in rows], dtype=int),
+            return cls._trusted(np.zeros((0, 3)), z, z.copy(), np.zeros(0, dtype=int))
+        return cls._trusted(
+            np.array([th.position_at(t) for _, th in rows], dtype=float),
+            np.array([th.range_at(t) for _, th in rows], dtype=float),
+            np.array([th.strength for _, th in rows], dtype=float),
+            np.array([i for i, _ in rows], dtype=int),
         )
+
+    @classmethod
+    def _trusted(cls, positions: np.ndarray, ranges: np.ndarray, strengths: np.ndarray,
+                 index: np.ndarray) -> "ThreatArrays":
+        """Arrays built from checked :class:`Threat` objects: skip the checks of ``__post_init__``."""
+        obj = cls.__new__(cls)
+        for name, value in (("positions", positions), ("ranges", ranges), ("strengths", strengths),
+                            ("index", index)):
+            object.__setattr__(obj, name, value)
+        return obj
 
 
 @dataclass(frozen=True)

@@ -32,11 +32,15 @@ import numpy as np
 
 from ..errors import ScenarioError
 from ..exposure import segment_exposure, three_point_edge_cost, weighted_edge_cost
+from ..scenario import NUMBER_LIMIT, _finite_array, _finite_number
 from .voronoi import node_xy
 
 __all__ = ["RULES", "segment_threat_cost", "edge_segments", "assign_costs", "risk_integral"]
 
 RULES = ("exact", "three-point", "risk")
+
+#: Largest number of midpoint-rule points :func:`risk_integral` evaluates in one call.
+MAX_RISK_POINTS = 10_000_000
 
 
 def risk_integral(A: Any, B: Any, threats: Any, *, model: Any = None, step: float = 0.5, t: float = 0.0,
@@ -50,7 +54,8 @@ def risk_integral(A: Any, B: Any, threats: Any, *, model: Any = None, step: floa
     threats : Scenario, sequence of Threat or ThreatArrays
     model : RiskModel, optional
     step : float
-        Largest sub-interval of the midpoint rule [km].
+        Largest sub-interval of the midpoint rule [km], >= 1e-12; at most
+        :data:`MAX_RISK_POINTS` points in all.
     t : float
         Time [s] at which time-varying threats are evaluated.
 
@@ -60,16 +65,23 @@ def risk_integral(A: Any, B: Any, threats: Any, *, model: Any = None, step: floa
     """
     from ..risk import DEFAULT_MODEL, overall_risk
 
-    if not step > 0:
-        raise ScenarioError(f"must be > 0 [km], got {step}", "step")
-    A = np.atleast_2d(np.asarray(A, dtype=float))
-    B = np.atleast_2d(np.asarray(B, dtype=float))
+    step = _finite_number(step, "step", low=1.0 / NUMBER_LIMIT, unit=" [km]")
+    t = _finite_number(t, "t", unit=" [s]")
+    A = np.atleast_2d(_finite_array(A, "A", dims=(2, 3), unit=" [km]"))
+    B = np.atleast_2d(_finite_array(B, "B", dims=(2, 3), unit=" [km]"))
+    if A.shape != B.shape or A.ndim != 2:
+        raise ScenarioError(f"segment ends must both have shape (N, 2|3), got {A.shape} and {B.shape}", "B")
     if A.shape[1] == 2:
         if altitude is None:
             raise ScenarioError("2D segments need an altitude [km]", "altitude")
-        A = np.column_stack([A, np.full(len(A), altitude)])
-        B = np.column_stack([B, np.full(len(B), altitude)])
+        alt = _finite_number(altitude, "altitude", unit=" [km]")
+        A = np.column_stack([A, np.full(len(A), alt)])
+        B = np.column_stack([B, np.full(len(B), alt)])
     L = np.linalg.norm(B - A, axis=1)
+    total = float(np.sum(np.maximum(1.0, np.ceil(L / step))))
+    if total > MAX_RISK_POINTS:
+        raise ScenarioError(f"the segments ({float(L.sum()):.6g} km) need {total:.3g} quadrature points at this "
+                            f"step; the limit is {MAX_RISK_POINTS:.0e}: use a larger step", "step")
     n = np.maximum(1, np.ceil(L / step).astype(int))
     seg = np.repeat(np.arange(len(A)), n)
     start = np.concatenate([[0], np.cumsum(n)[:-1]])
@@ -127,8 +139,9 @@ def edge_segments(G: nx.Graph, height: float | None = None) -> tuple[np.ndarray,
     E = np.array(list(G.edges()), dtype=int).reshape(-1, 2)
     A, B = xy[E[:, 0]], xy[E[:, 1]]
     if height is not None:
-        A = np.column_stack([A, np.full(len(A), float(height))])
-        B = np.column_stack([B, np.full(len(B), float(height))])
+        h = _finite_number(height, "height", unit=" [km]")
+        A = np.column_stack([A, np.full(len(A), h)])
+        B = np.column_stack([B, np.full(len(B), h)])
     return E, A, B
 
 
@@ -158,8 +171,13 @@ def assign_costs(G: nx.Graph, threats: Any, strengths: Any = None, *, rule: str 
         ``edges`` (E, 2), ``length``, ``risk``, ``cost`` (E,) in the order of ``G.edges()``;
         ``scale``: the :math:`\sigma` used.
     """
+    if rule not in RULES:
+        raise ScenarioError(f"unknown rule {rule!r}; use one of {RULES}", "rule")
     if rule == "risk" and height is None:
         raise ScenarioError("the 'risk' rule needs a flight height [km]", "height")
+    k = _finite_number(k, "k", low=0.0)
+    if k > 1.0:
+        raise ScenarioError(f"must lie in [0, 1], got {k}", "k")
     E, A, B = edge_segments(G, height)
     L = np.linalg.norm(B - A, axis=1)
     J = segment_threat_cost(A, B, threats, strengths, rule=rule, speed=speed, model=model, step=step)
@@ -169,10 +187,10 @@ def assign_costs(G: nx.Graph, threats: Any, strengths: Any = None, *, rule: str 
         rate = J[(L > 0) & np.isfinite(J)] / L[(L > 0) & np.isfinite(J)]
         med = float(np.median(rate)) if rate.size else 0.0
         sigma = 1.0 / med if med > 0 else 1.0
+    elif isinstance(scale, str):
+        raise ScenarioError(f"must be >= 0, 'auto' or None, got {scale!r}", "scale")
     else:
-        sigma = float(scale)
-        if not np.isfinite(sigma) or sigma < 0:
-            raise ScenarioError(f"must be >= 0, 'auto' or None, got {scale!r}", "scale")
+        sigma = _finite_number(scale, "scale", low=0.0, limit=np.inf)
     C = weighted_edge_cost(sigma * J, L, k) if k > 0 else weighted_edge_cost(np.zeros_like(J), L, k)
     for (u, v), li, ji, ci in zip(E.tolist(), L.tolist(), J.tolist(), C.tolist()):
         d = G.edges[u, v]

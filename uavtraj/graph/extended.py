@@ -24,6 +24,7 @@ import networkx as nx
 import numpy as np
 
 from ..errors import ScenarioError
+from ..scenario import _finite_array
 from .voronoi import node_xy
 
 __all__ = ["extended_graph", "containing_cell"]
@@ -32,7 +33,10 @@ __all__ = ["extended_graph", "containing_cell"]
 def containing_cell(G: nx.Graph, point: Sequence[float]) -> int:
     """Index of the cell (site) that contains ``point`` = (x, y[, z]) [km]: its nearest site."""
     P = G.graph["sites"]
-    p = np.asarray(point, dtype=float)[:2]
+    p = _finite_array(point, "point", dims=(2, 3), unit=" [km]")
+    if p.ndim != 1:
+        raise ScenarioError(f"must be one point (x, y[, z]) [km], got shape {p.shape}", "point")
+    p = p[:2]
     return int(np.argmin(np.sum((P - p) ** 2, axis=1)))
 
 
@@ -66,8 +70,8 @@ def extended_graph(G: nx.Graph, start: Sequence[float], goal: Sequence[float]) -
     n = len(xy)
     ends = []
     for name, p in (("start", start), ("goal", goal)):
-        q = np.asarray(p, dtype=float)[:2]
-        if q.shape != (2,) or not np.all(np.isfinite(q)) or not area.contains(q):
+        q = _finite_array(p, name, dims=(2, 3), unit=" [km]")[..., :2]
+        if q.shape != (2,) or not area.contains(q):
             raise ScenarioError(f"{tuple(np.asarray(p).tolist())} must be a finite point in the area [km]", name)
         ends.append(q)
     s_id, t_id = n, n + 1

@@ -59,6 +59,7 @@ Examples
 from __future__ import annotations
 
 import heapq
+import numbers
 import time
 from dataclasses import dataclass, field
 from typing import Any, Hashable
@@ -69,6 +70,7 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from ..errors import InfeasibleError, ScenarioError
+from ..scenario import _count, _describe, _finite_array
 
 __all__ = ["LCLRResult", "lclr_path", "lclr_solve", "lclr_arrays", "pareto_front", "brute_force_lclr"]
 
@@ -112,26 +114,52 @@ class LCLRResult:
 
 
 # -- graph -> arrays ----------------------------------------------------------------------
+def _weight(value: Any, attr: str, where: str) -> float:
+    """An arc or vertex weight: a real number (not a boolean, not a string); the range is checked later."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise ScenarioError(f"{where} has {attr} = {_describe(value)}; it must be a number", attr)
+    return float(value)
+
+
 def _graph_arrays(G: nx.Graph, risk: str, length: str):
+    """Index arrays of ``G``; every arc must carry both attributes (a missing one is an error, not 0)."""
+    if not isinstance(G, nx.Graph):
+        raise ScenarioError(f"must be a networkx graph, got {type(G).__name__}", "G")
     nodes = list(G.nodes())
     index = {v: i for i, v in enumerate(nodes)}
-    rows = [(index[u], index[v], d.get(risk, 0.0), d.get(length, 0.0)) for u, v, d in G.edges(data=True)]
+    rows = []
+    for u, v, d in G.edges(data=True):
+        for attr in (risk, length):
+            if attr not in d:
+                raise ScenarioError(f"edge ({u!r}, {v!r}) has no {attr!r} attribute; every edge needs both "
+                                    f"{risk!r} and {length!r}", attr)
+        rows.append((index[u], index[v], _weight(d[risk], risk, f"edge ({u!r}, {v!r})"),
+                     _weight(d[length], length, f"edge ({u!r}, {v!r})")))
     arr = np.array(rows, dtype=float).reshape(-1, 4)
     tail, head = arr[:, 0].astype(np.int64), arr[:, 1].astype(np.int64)
     r, l = arr[:, 2].copy(), arr[:, 3].copy()
     if not G.is_directed():
         tail, head = np.concatenate([tail, head]), np.concatenate([head, tail])
         r, l = np.concatenate([r, r]), np.concatenate([l, l])
-    nr = np.array([float(G.nodes[v].get(risk, 0.0)) for v in nodes])
-    nl = np.array([float(G.nodes[v].get(length, 0.0)) for v in nodes])
+    nr = np.array([_weight(G.nodes[v].get(risk, 0.0), risk, f"node {v!r}") for v in nodes])
+    nl = np.array([_weight(G.nodes[v].get(length, 0.0), length, f"node {v!r}") for v in nodes])
     return nodes, index, tail, head, r, l, nr, nl
 
 
 def _check_weights(r: np.ndarray, l: np.ndarray, what: str, risk: str, length: str) -> None:
     if np.any(np.isnan(r)) or np.any(r < 0):
-        raise ScenarioError(f"{what} risks must be >= 0", risk)
-    if np.any(~np.isfinite(l)) or np.any(l < 0):
-        raise ScenarioError(f"{what} lengths must be finite and >= 0", length)
+        raise ScenarioError(f"{what} risks must be >= 0 (inf: unusable)", risk)
+    _finite_array(l, length, low=0.0)  # finite, >= 0, of magnitude <= NUMBER_LIMIT
+
+
+def _length_bound(value: Any) -> float:
+    """A length bound: a number >= 0, or +inf for none."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise ScenarioError(f"must be a number >= 0 (inf: no bound), got {_describe(value)}", "length_bound")
+    b = float(value)
+    if np.isnan(b) or b < 0:
+        raise ScenarioError(f"must be a number >= 0 (inf: no bound), got {b}", "length_bound")
+    return b
 
 
 # -- shortest-path trees ------------------------------------------------------------------------
@@ -248,18 +276,21 @@ def lclr_arrays(n: int, tail: Any, head: Any, risk: Any, length: Any, source: in
         No path, or no path within the bound.
     """
     t0 = time.perf_counter()
-    tail = np.asarray(tail, dtype=np.int64)
-    head = np.asarray(head, dtype=np.int64)
-    r = np.asarray(risk, dtype=float).copy()
-    l = np.asarray(length, dtype=float).copy()
-    nr = np.zeros(n) if node_risk is None else np.asarray(node_risk, dtype=float)
-    nl = np.zeros(n) if node_length is None else np.asarray(node_length, dtype=float)
-    s, t = int(source), int(target)
-    if not (0 <= s < n and 0 <= t < n):
-        raise ScenarioError(f"source and target must be node indices in [0, {n})", "source")
-    bound = float(length_bound)
-    if np.isnan(bound):
-        raise ScenarioError("must be a number", "length_bound")
+    n = _count(n, "n", low=1, high=10**9)
+    tail, head = _indices(tail, "tail", n), _indices(head, "head", n)
+    if tail.shape != head.shape:
+        raise ScenarioError(f"tail and head must have the same length, got {len(tail)} and {len(head)}", "head")
+    m = len(tail)
+    r = _finite_array(risk, "risk", low=0.0, allow_inf=True, limit=np.inf).reshape(-1).copy()
+    l = _finite_array(length, "length", low=0.0).reshape(-1).copy()
+    nr = np.zeros(n) if node_risk is None else _finite_array(node_risk, "node_risk", low=0.0, limit=np.inf).reshape(-1)
+    nl = np.zeros(n) if node_length is None else _finite_array(node_length, "node_length", low=0.0).reshape(-1)
+    for name, arr, size in (("risk", r, m), ("length", l, m), ("node_risk", nr, n), ("node_length", nl, n)):
+        if len(arr) != size:
+            raise ScenarioError(f"must have {size} entries, got {len(arr)}", name)
+    s = _count(source, "source", high=n - 1)
+    t = _count(target, "target", high=n - 1)
+    bound = _length_bound(length_bound)
     # Pruning compares lower bounds summed along *other* paths (the trees), whose rounding
     # differs from a label's own sum by a few ulps: prune against a slightly larger bound
     # and decide feasibility on the label's (path-order) sum itself, exactly.
@@ -394,6 +425,15 @@ def lclr_arrays(n: int, tail: Any, head: Any, risk: Any, length: Any, source: in
     raise InfeasibleError(f"no path from {source} to {target} of length <= {bound:g}")
 
 
+def _indices(value: Any, name: str, n: int) -> np.ndarray:
+    """Node indices in ``[0, n)`` as an int64 array."""
+    arr = _finite_array(value, name, low=0.0).reshape(-1)
+    if np.any(arr != np.floor(arr)) or np.any(arr >= n):
+        k = int(np.flatnonzero((arr != np.floor(arr)) | (arr >= n))[0])
+        raise ScenarioError(f"must hold node indices in [0, {n}); got {arr[k]:g} at index {k}", name)
+    return arr.astype(np.int64)
+
+
 def _sum(w: np.ndarray, arcs: list[int], w0: float) -> float:
     """Total of ``w`` along ``arcs`` in path order, starting from ``w0`` (as a label sums it)."""
     tot = w0
@@ -421,6 +461,7 @@ def lclr_solve(G: nx.Graph, source: Hashable, target: Hashable, length_bound: fl
     _check_weights(nr, nl, "vertex", risk, length)
     if np.any(~np.isfinite(nr)):
         raise ScenarioError("vertex risks must be finite", risk)
+    length_bound = _length_bound(length_bound)
     res = lclr_arrays(len(nodes), tail, head, r, l, index[source], index[target], length_bound,
                       node_risk=nr, node_length=nl, preprocess=preprocess)
     res.path = [nodes[i] for i in res.path]
@@ -434,12 +475,12 @@ def lclr_path(G: nx.Graph, source: Hashable, target: Hashable, length_bound: flo
     Parameters
     ----------
     G : networkx.Graph, DiGraph, MultiGraph or MultiDiGraph
-        Arc (edge) attributes ``risk`` >= 0 (``inf``: unusable) and ``length`` >= 0;
-        optional vertex attributes of the same names (default 0), counted for every
-        vertex on the path.
+        Arc (edge) attributes ``risk`` >= 0 (``inf``: unusable) and ``length`` >= 0
+        (finite), both required on every edge; optional vertex attributes of the same
+        names (default 0), counted for every vertex on the path.
     source, target : node
     length_bound : float
-        :math:`l_{ub}`, in the unit of ``length``.
+        :math:`l_{ub}` >= 0, in the unit of ``length``; ``inf`` for no bound.
     risk, length : str
         Attribute names.
 
@@ -453,7 +494,9 @@ def lclr_path(G: nx.Graph, source: Hashable, target: Hashable, length_bound: flo
     InfeasibleError
         No path from source to target, or none within the bound.
     ScenarioError
-        Unknown nodes or negative / non-finite weights.
+        Unknown nodes, an edge without the ``risk`` or ``length`` attribute (named),
+        weights that are not numbers, negative or ``nan`` weights, an infinite length,
+        a negative or ``nan`` bound.
     """
     res = lclr_solve(G, source, target, length_bound, risk=risk, length=length)
     return res.path, res.risk, res.length
@@ -472,8 +515,13 @@ def pareto_front(G: nx.Graph, source: Hashable, target: Hashable, *, risk: str =
     list of (length, risk, path)
         In increasing length and strictly decreasing risk.
     """
+    for name, v in (("source", source), ("target", target)):
+        if v not in G:
+            raise ScenarioError(f"node {v!r} is not in the graph", name)
+    length_bound = _length_bound(length_bound)
     nodes, index, tail, head, r, l, nr, nl = _graph_arrays(G, risk, length)
     _check_weights(r, l, "arc", risk, length)
+    _check_weights(nr, nl, "vertex", risk, length)
     s, t = index[source], index[target]
     if not np.isfinite(length_bound):
         # the least-risk path's length bounds every efficient label
@@ -489,7 +537,17 @@ def pareto_front(G: nx.Graph, source: Hashable, target: Hashable, *, risk: str =
 
 def brute_force_lclr(G: nx.Graph, source: Hashable, target: Hashable, length_bound: float, *, risk: str = "risk",
                      length: str = "length") -> tuple[list, float, float]:
-    """Reference solution by enumerating every simple path (exponential: small graphs only)."""
+    """Reference solution by enumerating every simple path (exponential: small graphs only).
+
+    The weights are checked as in :func:`lclr_path`.
+    """
+    for name, v in (("source", source), ("target", target)):
+        if v not in G:
+            raise ScenarioError(f"node {v!r} is not in the graph", name)
+    length_bound = _length_bound(length_bound)
+    _, _, _, _, r, l, nr, nl = _graph_arrays(G, risk, length)
+    _check_weights(r, l, "arc", risk, length)
+    _check_weights(nr, nl, "vertex", risk, length)
     best: tuple[list, float, float] | None = None
     multi = G.is_multigraph()
     for p in nx.all_simple_edge_paths(G, source, target) if multi else nx.all_simple_paths(G, source, target):

@@ -28,13 +28,16 @@ def read_rcsp(path: str | Path) -> tuple[nx.DiGraph, int, int, float]:
     Raises
     ------
     ScenarioError
-        Unreadable file, more than one resource, a non-zero lower limit or a truncated file.
+        Unreadable or non-text file, more than one resource, a non-zero lower limit or a
+        truncated file.
     """
     path = Path(path)
     try:
-        tok = path.read_text().split()
+        tok = path.read_text(encoding="ascii").split()
     except OSError as e:
-        raise ScenarioError(f"cannot read: {e.strerror}", str(path)) from None
+        raise ScenarioError(f"cannot read: {e.strerror or e}", str(path)) from None
+    except UnicodeDecodeError as e:
+        raise ScenarioError(f"not a text file of numbers (byte {e.start} is not ASCII)", str(path)) from None
     try:
         it = iter(tok)
         n, m, k = int(next(it)), int(next(it)), int(next(it))

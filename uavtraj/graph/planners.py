@@ -35,7 +35,7 @@ import numpy as np
 
 from ..errors import InfeasibleError, ScenarioError
 from ..exposure import polyline_exposure
-from ..scenario import Scenario, Vehicle
+from ..scenario import Scenario, Vehicle, _count, _finite_number
 from .costs import assign_costs, segment_threat_cost
 from .extended import extended_graph
 from .lclr import lclr_solve
@@ -103,20 +103,29 @@ class GraphPlan:
 
 
 def _vehicle(scenario: Scenario, vehicle: int | Vehicle) -> Vehicle:
+    if not isinstance(scenario, Scenario):
+        raise ScenarioError(f"must be a Scenario, got {type(scenario).__name__}", "scenario")
     if isinstance(vehicle, Vehicle):
         return vehicle
     if not scenario.vehicles:
         raise ScenarioError("the scenario has no vehicle; add one or pass vehicle=Vehicle(...)", "vehicles")
-    if not 0 <= int(vehicle) < len(scenario.vehicles):
+    i = _count(vehicle, "vehicle", high=10**9)
+    if i >= len(scenario.vehicles):
         raise ScenarioError(f"no vehicle {vehicle}; the scenario has {len(scenario.vehicles)}", "vehicle")
-    return scenario.vehicles[int(vehicle)]
+    return scenario.vehicles[i]
+
+
+def _weight_k(k: Any) -> float:
+    k = _finite_number(k, "k", low=0.0)
+    if k > 1.0:
+        raise ScenarioError(f"must lie in [0, 1], got {k}", "k")
+    return k
 
 
 def fictitious_sites(area: Any, n: int, rng: np.random.Generator) -> np.ndarray:
-    """``n`` zero-strength fictitious threat sites, uniform in the area (6.5.2 step 2) [km]."""
-    if n < 0:
-        raise ScenarioError(f"must be >= 0, got {n}", "n_fictitious")
-    return rng.uniform([area.xmin, area.ymin], [area.xmax, area.ymax], size=(int(n), 2))
+    """``n`` zero-strength fictitious threat sites, uniform in the area (6.5.2 step 2) [km]; ``n <= 100000``."""
+    n = _count(n, "n_fictitious", high=100_000)
+    return rng.uniform([area.xmin, area.ymin], [area.xmax, area.ymax], size=(n, 2))
 
 
 def _threats_in(scenario: Scenario):
@@ -130,7 +139,7 @@ def _threats_in(scenario: Scenario):
 def _inputs(scenario: Scenario, vehicle: int | Vehicle, height: float | None, rule: str):
     """Vehicle, flight height, threat arrays, in-area mask and the cost inputs of ``rule``."""
     v = _vehicle(scenario, vehicle)
-    h = float(v.start[2] if height is None else height)
+    h = float(v.start[2]) if height is None else _finite_number(height, "height", unit=" [km]")
     ta, inside = _threats_in(scenario)
     if rule == "risk":
         return v, h, ta, inside, scenario, None
@@ -180,15 +189,15 @@ def voronoi_plan(scenario: Scenario, vehicle: int | Vehicle = 0, *, rule: str = 
     risk_tol : float
         Least relative improvement for a refinement move (Appendix A: 0.1).
     length_bound : float, optional
-        Solve the length-constrained least-risk path (6.5) with this bound [km]; the
-        risk is the threat cost (``k`` is not used).
+        Solve the length-constrained least-risk path (6.5) with this bound [km] (> 0,
+        finite); the risk is the threat cost (``k`` is not used).
     n_fictitious : int
-        Zero-strength fictitious threats added to the diagram (6.5.2 step 2).
+        Zero-strength fictitious threats added to the diagram (6.5.2 step 2), <= 100000.
     seed : int or None
         Seed of ``numpy.random.default_rng`` for the fictitious threats.
     max_tries : int
         Draws of fictitious threats before reporting ``"infeasible"`` (the count doubles
-        at each new draw; at least 8 when the first draw had none).
+        at each new draw; at least 8 when the first draw had none), 1 to 100.
     model : RiskModel, optional
         For ``rule="risk"``.
     keep_graph : bool
@@ -200,13 +209,20 @@ def voronoi_plan(scenario: Scenario, vehicle: int | Vehicle = 0, *, rule: str = 
     """
     t0 = time.perf_counter()
     v, h, ta, inside, threats, strengths = _inputs(scenario, vehicle, height, rule)
+    k = _weight_k(k)
+    if not 0.0 <= _finite_number(risk_tol, "risk_tol") < 1.0:
+        raise ScenarioError(f"must lie in [0, 1), got {risk_tol}", "risk_tol")
+    if length_bound is not None:
+        length_bound = _finite_number(length_bound, "length_bound", low=0.0, strict=True, unit=" [km]")
+    n_fictitious = _count(n_fictitious, "n_fictitious", high=100_000)
+    max_tries = _count(max_tries, "max_tries", low=1, high=100)
     sc_scale = 1.0 if rule == "risk" else scale
     rng = np.random.default_rng(seed)
     method = "voronoi" if length_bound is None else "voronoi-lclr"
     real = ta.positions[inside, :2]
     nf = int(n_fictitious)
     plan = GraphPlan(method, "no_path", np.zeros((0, 3)))
-    tries = max(1, int(max_tries)) if length_bound is not None else 1
+    tries = max_tries if length_bound is not None else 1
     for attempt in range(tries):
         fict = fictitious_sites(scenario.area, nf, rng)
         sites = np.concatenate([real, fict]) if len(fict) else real
@@ -229,7 +245,7 @@ def voronoi_plan(scenario: Scenario, vehicle: int | Vehicle = 0, *, rule: str = 
         except InfeasibleError as e:
             plan.status = "no_path" if length_bound is None else "infeasible"
             plan.info["reason"] = str(e)
-            nf = max(8, 2 * nf)
+            nf = min(max(8, 2 * nf), 100_000)
             continue
         plan.status = "optimal"
         break
@@ -274,6 +290,7 @@ def visibility_plan(scenario: Scenario, vehicle: int | Vehicle = 0, *, sides: in
     """
     t0 = time.perf_counter()
     v, h, ta, _, threats, strengths = _inputs(scenario, vehicle, height, rule)
+    k = _weight_k(k)
     polys = threat_polygons(ta.positions, ta.ranges, sides=sides, margin=margin)
     G = visibility_graph(polys, [v.start, v.goal], area=scenario.area)
     plan = GraphPlan("visibility", "no_path", np.zeros((0, 3)))

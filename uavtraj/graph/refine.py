@@ -35,6 +35,7 @@ import numpy as np
 
 from ..errors import ScenarioError
 from ..exposure import threat_positions
+from ..scenario import _count, _finite_array, _finite_number
 from .costs import segment_threat_cost
 
 __all__ = ["RefineResult", "refine_path", "polyline_cost", "Path3DResult", "path_3d"]
@@ -44,6 +45,23 @@ def _lift(P: np.ndarray, height: float | None) -> np.ndarray:
     if P.shape[1] == 3 or height is None:
         return P
     return np.column_stack([P, np.full(len(P), float(height))])
+
+
+def _cost_params(k: Any, scale: Any, height: Any) -> tuple[float, float, float | None]:
+    """Checked ``k`` in [0, 1], ``scale`` >= 0 (finite) and ``height`` (finite or None) of eq. 6.3.3."""
+    k = _finite_number(k, "k", low=0.0)
+    if k > 1.0:
+        raise ScenarioError(f"must lie in [0, 1], got {k}", "k")
+    scale = _finite_number(scale, "scale", low=0.0, limit=np.inf)
+    height = None if height is None else _finite_number(height, "height", unit=" [km]")
+    return k, scale, height
+
+
+def _path(points: Any, name: str) -> np.ndarray:
+    P = _finite_array(points, name, dims=(2, 3), unit=" [km]")
+    if P.ndim != 2:
+        raise ScenarioError(f"must have shape (K, 2|3) [km], got {P.shape}", name)
+    return P
 
 
 def _seg_cost(A, B, threats, strengths, k, scale, rule, height, model):
@@ -57,8 +75,12 @@ def _seg_cost(A, B, threats, strengths, k, scale, rule, height, model):
 
 def polyline_cost(points: Any, threats: Any, strengths: Any = None, *, k: float = 0.5, scale: float = 1.0,
                   rule: str = "exact", height: float | None = None, model: Any = None) -> float:
-    r"""Cost :math:`\sum_i k\,\sigma J_{t,i} + (1-k) L_i` (eq. 6.3.3) of a polyline [km or cost units]."""
-    P = np.asarray(points, dtype=float)
+    r"""Cost :math:`\sum_i k\,\sigma J_{t,i} + (1-k) L_i` (eq. 6.3.3) of a polyline [km or cost units].
+
+    ``k`` in [0, 1], ``scale`` finite and >= 0, ``height`` [km] finite (or None).
+    """
+    P = _path(points, "points")
+    k, scale, height = _cost_params(k, scale, height)
     if len(P) < 2:
         return 0.0
     return float(np.sum(_seg_cost(P[:-1], P[1:], threats, strengths, k, scale, rule, height, model)))
@@ -117,9 +139,16 @@ def refine_path(waypoints: Any, threats: Any, strengths: Any = None, *, area: An
     -------
     RefineResult
     """
-    if not 0 <= risk_tol < 1:
+    if not 0 <= _finite_number(risk_tol, "risk_tol") < 1:
         raise ScenarioError(f"must lie in [0, 1), got {risk_tol}", "risk_tol")
-    P = np.array(waypoints, dtype=float)[:, :2]
+    k, scale, height = _cost_params(k, scale, height)
+    min_step = _finite_number(min_step, "min_step", low=1e-12, unit=" [km]")
+    rings = _count(rings, "rings", low=1, high=1000)
+    directions = _count(directions, "directions", low=1, high=10_000)
+    max_passes = _count(max_passes, "max_passes", high=1000)
+    if length_bound is not None:
+        length_bound = _finite_number(length_bound, "length_bound", low=0.0, unit=" [km]")
+    P = _path(waypoints, "waypoints")[:, :2].copy()
     if len(P) < 2:
         raise ScenarioError("a path needs at least two points", "waypoints")
     pos, _ = threat_positions(threats, strengths) if not _is_risk(rule) else (_risk_positions(threats), None)
@@ -258,12 +287,18 @@ def path_3d(path2d: Any, z_levels: Any, start: Any, goal: Any, threats: Any, str
     ScenarioError
         No altitude sequence satisfies ``max_climb``.
     """
-    P = np.asarray(path2d, dtype=float)[:, :2]
-    Z = np.asarray(z_levels, dtype=float).ravel()
+    P = _path(path2d, "path2d")[:, :2]
+    Z = _finite_array(z_levels, "z_levels", unit=" [km]").ravel()
     if len(P) < 2 or len(Z) == 0:
         raise ScenarioError("need at least two waypoints and one altitude layer", "path2d")
-    s3 = np.asarray(start, dtype=float)
-    g3 = np.asarray(goal, dtype=float)
+    s3 = _finite_array(start, "start", dims=(3,), unit=" [km]")
+    g3 = _finite_array(goal, "goal", dims=(3,), unit=" [km]")
+    if s3.shape != (3,) or g3.shape != (3,):
+        raise ScenarioError(f"start and goal must be (x, y, z) points [km], got shapes {s3.shape} and {g3.shape}",
+                            "start")
+    k, scale, _ = _cost_params(k, scale, None)
+    if max_climb is not None:
+        max_climb = _finite_number(max_climb, "max_climb", low=0.0)
     K = len(P)
     layers = [s3[None, :]] + [np.column_stack([np.repeat(P[i][None], len(Z), 0), Z]) for i in range(1, K - 1)] \
         + [g3[None, :]]

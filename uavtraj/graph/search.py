@@ -26,12 +26,14 @@ Examples
 
 from __future__ import annotations
 
+import numbers
 from typing import Any, Hashable
 
 import networkx as nx
 import numpy as np
 
 from ..errors import InfeasibleError, ScenarioError
+from ..scenario import _describe
 
 __all__ = ["dijkstra_path", "backward_dp", "dp_path", "printed_dp", "printed_dp_counterexample", "arc_arrays"]
 
@@ -39,16 +41,26 @@ __all__ = ["dijkstra_path", "backward_dp", "dp_path", "printed_dp", "printed_dp_
 def arc_arrays(G: nx.Graph, weight: str = "cost") -> tuple[list[Hashable], np.ndarray, np.ndarray, np.ndarray]:
     """``(nodes, tail, head, w)``: arcs of ``G`` as index arrays (both directions if undirected).
 
-    Missing weights count as 1 (networkx's convention).
+    Missing weights count as 1 (networkx's convention); a weight that is not a number, is
+    ``nan`` or negative raises :class:`ScenarioError` naming the attribute (``inf``: an
+    unusable arc).
     """
     nodes = list(G.nodes())
     index = {v: i for i, v in enumerate(nodes)}
-    E = [(index[u], index[v], float(d.get(weight, 1.0))) for u, v, d in G.edges(data=True)]
+    E = [(index[u], index[v], _cost(d.get(weight, 1.0), weight, u, v)) for u, v, d in G.edges(data=True)]
     arr = np.array(E, dtype=float).reshape(-1, 3)
     tail, head, w = arr[:, 0].astype(int), arr[:, 1].astype(int), arr[:, 2]
     if not G.is_directed():
         tail, head, w = np.concatenate([tail, head]), np.concatenate([head, tail]), np.concatenate([w, w])
     return nodes, tail, head, w
+
+
+def _cost(value: Any, weight: str, u: Any, v: Any) -> float:
+    """An arc cost: a number >= 0 (``inf`` allowed), never ``nan``, a boolean or a string."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real) or not float(value) >= 0:
+        raise ScenarioError(f"edge ({u!r}, {v!r}) has {weight} = {_describe(value)}; costs must be numbers >= 0",
+                            weight)
+    return float(value)
 
 
 def dijkstra_path(G: nx.Graph, source: Hashable, target: Hashable, weight: str = "cost") -> tuple[list, float]:
@@ -64,11 +76,14 @@ def dijkstra_path(G: nx.Graph, source: Hashable, target: Hashable, weight: str =
     InfeasibleError
         ``target`` cannot be reached.
     ScenarioError
-        Unknown nodes.
+        Unknown nodes; a cost that is not a number, is ``nan`` or negative (missing costs
+        count as 1).
     """
     for name, v in (("source", source), ("target", target)):
         if v not in G:
             raise ScenarioError(f"node {v!r} is not in the graph", name)
+    for u, v, d in G.edges(data=True):
+        _cost(d.get(weight, 1.0), weight, u, v)
     try:
         cost, path = nx.single_source_dijkstra(G, source, target, weight=weight)
     except nx.NetworkXNoPath:

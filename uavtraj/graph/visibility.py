@@ -29,6 +29,7 @@ import networkx as nx
 import numpy as np
 
 from ..errors import ScenarioError
+from ..scenario import _count, _finite_array, _finite_number
 
 __all__ = ["threat_polygons", "visibility_graph"]
 
@@ -43,7 +44,7 @@ def threat_polygons(centres: Any, radii: Any, *, sides: int = 16, margin: float 
     radii : array_like (M,)
         Nominal ranges [km].
     sides : int
-        Number of sides (>= 3).
+        Number of sides, 3 to 10000.
     margin : float
         Extra clearance [km] added to each radius.
 
@@ -52,12 +53,14 @@ def threat_polygons(centres: Any, radii: Any, *, sides: int = 16, margin: float 
     list of ndarray (sides, 2)
         Vertices counter-clockwise; the vertex radius is ``(R + margin) / cos(pi / sides)``.
     """
-    if int(sides) < 3:
-        raise ScenarioError(f"must be >= 3, got {sides}", "sides")
-    C = np.atleast_2d(np.asarray(centres, dtype=float))[:, :2]
-    R = np.broadcast_to(np.asarray(radii, dtype=float), (len(C),))
-    if np.any(R < 0) or margin < 0:
-        raise ScenarioError("radii and margin must be >= 0 [km]", "radii")
+    sides = _count(sides, "sides", low=3, high=10_000)
+    C = np.atleast_2d(_finite_array(centres, "centres", dims=(2, 3), unit=" [km]"))[:, :2]
+    R = _finite_array(radii, "radii", low=0.0, unit=" [km]")
+    try:
+        R = np.broadcast_to(R, (len(C),))
+    except ValueError:
+        raise ScenarioError(f"must be one radius or one per centre ({len(C)}), got shape {R.shape}", "radii") from None
+    margin = _finite_number(margin, "margin", low=0.0, unit=" [km]")
     ang = 2 * np.pi * (np.arange(sides) + 0.5) / sides
     unit = np.column_stack([np.cos(ang), np.sin(ang)])
     rho = (R + margin) / np.cos(np.pi / sides)
@@ -90,7 +93,13 @@ def visibility_graph(polygons: Sequence[np.ndarray], points: Sequence[Sequence[f
     """
     import shapely
 
-    pts = np.asarray([p[:2] for p in points], dtype=float).reshape(-1, 2)
+    eps = _finite_number(eps, "eps", low=0.0, unit=" [km]")
+    polygons = [_finite_array(p, f"polygons[{i}]", dims=(2,), unit=" [km]") for i, p in enumerate(polygons)]
+    for i, p in enumerate(polygons):
+        if p.ndim != 2 or len(p) < 3:
+            raise ScenarioError(f"must be a polygon (k >= 3, 2) [km], got shape {p.shape}", f"polygons[{i}]")
+    pts = np.array([_finite_array(p, f"points[{i}]", dims=(2, 3), unit=" [km]")[:2] for i, p in enumerate(points)],
+                   dtype=float).reshape(-1, 2)
     shp = [shapely.Polygon(p) for p in polygons]
     inside = np.array([[bool(shapely.contains_xy(poly, *q)) for q in pts] for poly in shp], dtype=bool).reshape(len(shp), len(pts))
     ignored = [i for i in range(len(shp)) if inside[i].any()]

@@ -35,7 +35,7 @@ from scipy.sparse.csgraph import connected_components
 from scipy.spatial import Voronoi, cKDTree
 
 from ..errors import ScenarioError
-from ..scenario import Area
+from ..scenario import Area, _finite_array, _finite_number, _nested
 
 __all__ = [
     "bounded_voronoi",
@@ -53,9 +53,9 @@ def site_positions(sites: Any) -> np.ndarray:
 
     if isinstance(sites, Scenario):
         sites = sites.threats
-    if len(sites) and isinstance(sites[0], Threat):
+    if isinstance(sites, (list, tuple)) and sites and all(isinstance(t, Threat) for t in sites):
         return np.array([t.position[:2] for t in sites], dtype=float).reshape(-1, 2)
-    P = np.asarray(sites, dtype=float)
+    P = _finite_array(sites, "sites", unit=" [km]")
     if P.size == 0:
         return P.reshape(0, 2)
     P = np.atleast_2d(P)
@@ -67,11 +67,10 @@ def site_positions(sites: Any) -> np.ndarray:
 def _as_area(area: Any) -> Area:
     if isinstance(area, Area):
         return area
-    try:
-        xmin, xmax, ymin, ymax = (float(v) for v in area)
-    except (TypeError, ValueError):
-        raise ScenarioError("must be an Area or (xmin, xmax, ymin, ymax) [km]", "area") from None
-    return Area(xmin, xmax, ymin, ymax)
+    if not (isinstance(area, (list, tuple, np.ndarray)) and len(area) == 4):
+        raise ScenarioError("must be an Area or (xmin, xmax, ymin, ymax) [km]", "area")
+    xmin, xmax, ymin, ymax = area
+    return _nested(lambda _: Area(xmin, xmax, ymin, ymax), None, "area")
 
 
 def _check_sites(P: np.ndarray, area: Area, tol: float) -> None:
@@ -90,7 +89,10 @@ def _check_sites(P: np.ndarray, area: Area, tol: float) -> None:
     pairs = cKDTree(P).query_pairs(tol, output_type="ndarray")
     if len(pairs):
         i, j = sorted(pairs[0])
-        raise ScenarioError(f"duplicate of sites[{i}] at {tuple(P[j])} [km]; remove one of them", f"sites[{j}]")
+        d = float(np.hypot(*(P[j] - P[i])))
+        raise ScenarioError(f"{tuple(P[j].tolist())} is {d:.3g} km from sites[{i}] at {tuple(P[i].tolist())}, within "
+                            f"the node tolerance {tol:.3g} km (a duplicate); remove one of them or pass a smaller tol",
+                            f"sites[{j}]")
 
 
 def _clip_box(poly: np.ndarray, area: Area) -> np.ndarray:
@@ -120,7 +122,9 @@ def _clip_box(poly: np.ndarray, area: Area) -> np.ndarray:
 
 def cell_area(poly: Any) -> float:
     """Area of a simple polygon ``(k, 2)`` by the shoelace formula [km^2] (positive if CCW)."""
-    p = np.asarray(poly, dtype=float)
+    p = _finite_array(poly, "poly", dims=(2,), unit=" [km]")
+    if p.ndim != 2:
+        raise ScenarioError(f"must have shape (k, 2) [km], got {p.shape}", "poly")
     x, y = p[:, 0], p[:, 1]
     return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
 
@@ -136,8 +140,9 @@ def bounded_voronoi(sites: Any, area: Any, *, tol: float | None = None) -> nx.Gr
     area : Area or (xmin, xmax, ymin, ymax)
         Rectangle [km].
     tol : float, optional
-        Distance below which two points are the same node [km]; default
-        ``1e-9 * max(width, height)``.
+        Distance below which two points are the same node [km], > 0; default
+        ``1e-9 * max(width, height)`` (at most 2 m: an :class:`~uavtraj.scenario.Area`
+        spans at most 2e6 km).
 
     Returns
     -------
@@ -164,7 +169,7 @@ def bounded_voronoi(sites: Any, area: Any, *, tol: float | None = None) -> nx.Gr
     area = _as_area(area)
     P = site_positions(sites)
     scale = max(area.width, area.height)
-    tol = 1e-9 * scale if tol is None else float(tol)
+    tol = 1e-9 * scale if tol is None else _finite_number(tol, "tol", low=0.0, strict=True, unit=" [km]")
     _check_sites(P, area, tol)
     N = len(P)
     pad = 0.25 * scale
@@ -287,7 +292,7 @@ def unbounded_voronoi(sites: Any, *, far: float | None = None) -> dict[str, np.n
     vor = Voronoi(P)
     center = P.mean(axis=0)
     span = float(np.ptp(P, axis=0).max())
-    far = 2.0 * span if far is None else float(far)
+    far = 2.0 * span if far is None else _finite_number(far, "far", low=0.0, strict=True, unit=" [km]")
     finite, rays = [], []
     for (p, q), rv in zip(vor.ridge_points, vor.ridge_vertices):
         rv = np.asarray(rv)
