@@ -142,14 +142,16 @@ def _finite_number(value: Any, name: str, *, limit: float = NUMBER_LIMIT, low: f
 
 
 def _finite_array(value: Any, name: str, *, dims: tuple[int, ...] | None = None, limit: float = NUMBER_LIMIT,
-                  low: float | None = None, allow_inf: bool = False, unit: str = "") -> np.ndarray:
+                  low: float | None = None, allow_inf: bool = False, unit: str = "",
+                  index_field: bool = False) -> np.ndarray:
     """``value`` as a float array, or :class:`ScenarioError` naming ``name``.
 
     Accepted: numbers (not booleans, not strings) in any nesting that NumPy can turn into a
     regular array, each finite, of magnitude ``<= limit`` and, with ``low``, ``>= low``;
     ``allow_inf`` lets ``+inf`` through (e.g. the cost of an unusable edge).  With ``dims``
     the last axis must have one of those lengths (points ``(..., 2|3)``).  The error's field
-    is ``name[i]`` for the first bad entry (row ``i`` of an array of points).
+    is ``name`` (``name[i]`` with ``index_field``, ``i`` the first index of the first bad
+    entry); the message gives the entry's index.
     """
     try:
         arr = np.asarray(value)
@@ -178,9 +180,9 @@ def _finite_array(value: Any, name: str, *, dims: tuple[int, ...] | None = None,
     if bad.any():
         k = int(np.flatnonzero(bad.ravel())[0])
         idx = tuple(int(i) for i in np.unravel_index(k, arr.shape))
-        where = f" at index {idx}" if arr.ndim > 1 else ""
-        if arr.ndim:
-            name = f"{name}[{idx[0]}]"
+        where = "" if arr.ndim == 0 else f" at index {idx[0] if arr.ndim == 1 else idx}"
+        if index_field and arr.ndim:
+            name, where = f"{name}[{idx[0]}]", ("" if arr.ndim == 1 else f" at index {idx}")
         parts = [] if low is None else [f">= {low:g}"]
         if math.isfinite(limit):
             parts.append(f"<= {limit:g}" if parts else f"of magnitude <= {limit:g}")

@@ -55,7 +55,7 @@ def site_positions(sites: Any) -> np.ndarray:
         sites = sites.threats
     if isinstance(sites, (list, tuple)) and sites and all(isinstance(t, Threat) for t in sites):
         return np.array([t.position[:2] for t in sites], dtype=float).reshape(-1, 2)
-    P = _finite_array(sites, "sites", unit=" [km]")
+    P = _finite_array(sites, "sites", unit=" [km]", index_field=True)
     if P.size == 0:
         return P.reshape(0, 2)
     P = np.atleast_2d(P)

@@ -30,6 +30,8 @@ import numpy as np
 
 from ..errors import ScenarioError
 from ..exposure import polyline_exposure, radar_cost
+from ..scenario import _count, _finite_number
+from .direct import _point
 
 __all__ = ["ComparisonPath", "straight_line", "bisector_path", "apollonius_circle", "apollonius_path",
            "comparison_path", "bisector_intercepts_printed"]
@@ -63,11 +65,7 @@ class ComparisonPath:
     circle: tuple[np.ndarray, float] | None = None
 
 
-def _pt(v: Any, name: str) -> np.ndarray:
-    p = np.asarray(v, dtype=float).ravel()
-    if p.shape != (2,) or not np.all(np.isfinite(p)):
-        raise ScenarioError(f"must be a finite (x, y) point [km], got {v!r}", name)
-    return p
+_pt = _point  # a finite (x, y) point [km], the check shared with the direct transcription
 
 
 def _polylen(p: np.ndarray) -> float:
@@ -104,8 +102,10 @@ def bisector_intercepts_printed(start: Sequence[float], goal: Sequence[float], r
 
     Undefined (ZeroDivisionError) when the radars share an x coordinate.
     """
-    (x0, y0), (xf, yf) = start, goal
-    (x1, y1), (x2, y2) = r1, r2
+    (x0, y0), (xf, yf) = _pt(start, "start"), _pt(goal, "goal")
+    (x1, y1), (x2, y2) = _pt(r1, "r1"), _pt(r2, "r2")
+    if x1 == x2:
+        raise ZeroDivisionError("the printed slope (3.8.88) is infinite: the radars share an x coordinate")
     m = (y2 - y1) / (x2 - x1)
     xm, ym = (x1 + x2) / 2, (y1 + y2) / 2
     xi1 = (m * m * x0 + m * (ym - y0) + xm) / (m * m + 1)
@@ -123,8 +123,8 @@ def apollonius_circle(r1: Sequence[float], r2: Sequence[float], a1: float, a2: f
     ([1.3333333333333333, 0.0], 0.666666666667)
     """
     p1, p2 = _pt(r1, "r1"), _pt(r2, "r2")
-    if not (a1 > 0 and a2 > 0):
-        raise ScenarioError(f"strengths must be > 0, got {a1}, {a2}", "strengths")
+    a1 = _finite_number(a1, "a1", low=0.0, strict=True)
+    a2 = _finite_number(a2, "a2", low=0.0, strict=True)
     if a1 == a2:
         raise ScenarioError("equal strengths: the locus is the perpendicular bisector (use bisector_path)",
                             "strengths")
@@ -143,6 +143,7 @@ def apollonius_path(start: Sequence[float], goal: Sequence[float], r1: Sequence[
     from scipy.integrate import quad
 
     a, b = _pt(start, "start"), _pt(goal, "goal")
+    n_arc = _count(n_arc, "n_arc", low=2, high=10_000_000)
     c, rho = apollonius_circle(r1, r2, a1, a2)
     radars = np.array([r1, r2], dtype=float)
     s = np.array([a1, a2], dtype=float)
@@ -175,6 +176,8 @@ def apollonius_path(start: Sequence[float], goal: Sequence[float], r1: Sequence[
 def comparison_path(start: Sequence[float], goal: Sequence[float], r1: Sequence[float], r2: Sequence[float],
                     a1: float = 1.0, a2: float = 1.0, speed: float = 1.0) -> ComparisonPath:
     """The thesis' comparison path: bisector for ``a1 == a2``, Apollonius arc otherwise."""
+    a1 = _finite_number(a1, "a1", low=0.0, strict=True)
+    a2 = _finite_number(a2, "a2", low=0.0, strict=True)
     if a1 == a2:
         return bisector_path(start, goal, r1, r2, (a1, a2), speed)
     return apollonius_path(start, goal, r1, r2, a1, a2, speed)

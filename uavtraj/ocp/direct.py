@@ -27,7 +27,19 @@ IPOPT finds a *local* optimum in the passing class of its initial guess (which s
 each radar the path goes): see :func:`uavtraj.ocp.two_radar.multistart`.  With
 :math:`q_1 = 0` and no length bound some classes have no minimiser at all (the cost
 keeps falling as the path swings wider); there IPOPT stops at a mesh-dependent point,
-and the class is diagnosed by refining the mesh.
+and the class is diagnosed by refining the mesh
+(:func:`~uavtraj.ocp.two_radar.has_minimiser`).
+
+Two cheap verdicts are applied to every answer, whatever IPOPT says (its own status is
+kept in ``ipopt_status``), with :math:`D` the diameter of the set {start, goal, radars}:
+
+* ``degenerate`` - the path comes within :data:`DEGENERATE_CLEARANCE` :math:`\cdot D` of a
+  radar (at a vertex or along a segment; the end points count), or its exposure, cost or
+  length is not finite: the answer runs through (or onto) a radar and is not a minimum;
+* ``unbounded`` - with :math:`q_1 = 0` and no length bound, the path is longer than
+  :data:`UNBOUNDED_FACTOR` :math:`\cdot D`: the detour ran away (the class has no minimiser
+  and the mesh alone stopped it).  A true minimiser stays within a few :math:`D` (one
+  radar: within about :math:`6D` up to :math:`\theta_f = 59.9` deg, eq. 3.6.77).
 
 Examples
 --------
@@ -49,15 +61,23 @@ import numpy as np
 
 from ..errors import ScenarioError
 from ..exposure import polyline_exposure, threat_positions
+from ..scenario import NUMBER_LIMIT, _count, _finite_array, _finite_number
 from ._sx import segment_exposure_sx
 
-__all__ = ["DirectSolution", "solve_direct", "resample", "shooting_variables", "IPOPT_QUIET"]
+__all__ = ["DirectSolution", "solve_direct", "resample", "shooting_variables", "IPOPT_QUIET", "UNBOUNDED_FACTOR",
+           "DEGENERATE_CLEARANCE"]
 
 #: IPOPT options that silence its banner and iteration output.
 IPOPT_QUIET = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes"}
 
 _STATUS = {"Solve_Succeeded": "optimal", "Solved_To_Acceptable_Level": "acceptable",
            "Maximum_Iterations_Exceeded": "max-iter"}
+
+#: ``unbounded``: with q1 = 0 and no length bound, a path longer than this times the diameter of
+#: {start, goal, radars} is a runaway detour, not a minimum.
+UNBOUNDED_FACTOR = 100.0
+#: ``degenerate``: a path closer to a radar than this times the diameter of {start, goal, radars}.
+DEGENERATE_CLEARANCE = 1e-9
 
 
 @dataclass(frozen=True)
@@ -80,7 +100,9 @@ class DirectSolution:
     nlp_cost : float
         The NLP objective at the solution (the same integral, from the CasADi form).
     status : str
-        ``optimal``, ``acceptable``, ``max-iter`` or ``failed: <IPOPT status>``.
+        ``optimal``, ``acceptable``, ``max-iter`` or ``failed: <IPOPT status>`` from IPOPT,
+        overridden by ``degenerate`` (the path touches a radar, or a non-finite result) and
+        ``unbounded`` (a runaway detour) as the module text defines them.
     iterations : int
         IPOPT iterations.
     solve_time : float
@@ -89,6 +111,8 @@ class DirectSolution:
         Whether the length bound is active at the solution.
     length_multiplier : float
         Multiplier of the length bound (d cost / d l_max, unit speed), 0 without bound.
+    ipopt_status : str
+        IPOPT's own return status (empty when no NLP was solved).
     """
 
     points: np.ndarray
@@ -108,10 +132,11 @@ class DirectSolution:
     length_multiplier: float
     radars: np.ndarray
     strengths: np.ndarray
+    ipopt_status: str = ""
 
     @property
     def ok(self) -> bool:
-        """IPOPT reported an optimum (possibly to its acceptable tolerance)."""
+        """An optimum (possibly to IPOPT's acceptable tolerance): not degenerate, not unbounded."""
         return self.status in ("optimal", "acceptable")
 
     @property
@@ -129,7 +154,8 @@ def resample(points: Any, n: int) -> np.ndarray:
     >>> resample([(0, 0), (1, 0), (1, 1)], 4)[:, 0].tolist()
     [0.0, 0.5, 1.0, 1.0, 1.0]
     """
-    pts = np.asarray(points, dtype=float)
+    pts = _polyline(points, "points", 1)
+    n = _count(n, "n", low=1, high=10_000_000)
     s = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(pts, axis=0), axis=1))]
     if s[-1] == 0:
         return np.repeat(pts[:1], n + 1, axis=0)
@@ -175,6 +201,9 @@ def shooting_variables(pts: np.ndarray, max_length: float | None = None
 
     The end points are fixed, ``h >= 0`` and, with ``max_length``, ``n h <= max_length``.
     """
+    pts = _polyline(pts, "pts")
+    if max_length is not None:
+        max_length = _finite_number(max_length, "max_length", low=0.0, unit=" [km]")
     n = len(pts) - 1
     d = np.diff(pts, axis=0)
     h0 = float(np.linalg.norm(d, axis=1).mean())
@@ -193,10 +222,42 @@ def shooting_variables(pts: np.ndarray, max_length: float | None = None
 
 
 def _point(v: Any, name: str) -> np.ndarray:
-    p = np.asarray(v, dtype=float).ravel()
-    if p.shape != (2,) or not np.all(np.isfinite(p)):
-        raise ScenarioError(f"must be a finite (x, y) point [km], got {v!r}", name)
+    """A finite (x, y) point [km] of magnitude <= NUMBER_LIMIT (shared by the ocp modules)."""
+    p = _finite_array(v, name, dims=(2,), unit=" [km]")
+    if p.shape != (2,):
+        raise ScenarioError(f"must be a finite (x, y) point [km], got shape {p.shape}", name)
     return p
+
+
+def _polyline(v: Any, name: str, min_points: int = 2) -> np.ndarray:
+    """A finite (K, 2) polyline [km], K >= ``min_points``."""
+    p = _finite_array(v, name, dims=(2,), unit=" [km]")
+    if p.ndim != 2 or len(p) < min_points:
+        raise ScenarioError(f"must have shape (K >= {min_points}, 2) [km], got {p.shape}", name)
+    return p
+
+
+def _verdict(status: str, pts: np.ndarray, pos: np.ndarray, length: float, expo: float, cost: float,
+             q1: float, max_length: float | None) -> str:
+    """``degenerate`` / ``unbounded`` / IPOPT's ``status``, by the criteria of the module text."""
+    cloud = np.r_[pts[:1], pts[-1:], pos]
+    diam = float(np.max(np.linalg.norm(cloud[:, None] - cloud[None], axis=-1)))
+    if not (np.all(np.isfinite(pts)) and math.isfinite(length) and math.isfinite(expo) and math.isfinite(cost)):
+        return "degenerate"
+    if len(pos) and _clearance(pts, pos) <= DEGENERATE_CLEARANCE * diam:
+        return "degenerate"
+    if q1 == 0 and max_length is None and length > UNBOUNDED_FACTOR * diam:
+        return "unbounded"
+    return status
+
+
+def _clearance(pts: np.ndarray, pos: np.ndarray) -> float:
+    """Smallest distance from the polyline ``pts`` (segments included) to a radar [km]."""
+    a, d = pts[:-1], np.diff(pts, axis=0)
+    dd = np.einsum("nk,nk->n", d, d)
+    t = np.einsum("nmk,nk->nm", pos[None] - a[:, None], d) / np.where(dd > 0, dd, 1.0)[:, None]
+    near = a[:, None] + np.clip(t, 0.0, 1.0)[..., None] * d[:, None]
+    return float(np.min(np.linalg.norm(near - pos[None], axis=-1)))
 
 
 def _straight_guess(a: np.ndarray, b: np.ndarray, pos: np.ndarray, s: np.ndarray) -> np.ndarray:
@@ -231,21 +292,28 @@ def solve_direct(start: Sequence[float], goal: Sequence[float], radars: Any, str
     max_length : float, optional
         Path-length bound [km].
     n : int
-        Number of segments (shooting intervals), >= 2.
+        Number of segments (shooting intervals), 2 to 100000.
     init : array_like (K, 2), optional
         Initial path (its passing class selects the local optimum found); default the
         straight line (bent to its left if it runs through a radar).
     speed : float
         Constant speed ``v`` [km per time unit].
     tol : float
-        IPOPT tolerance on the objective scaled by the initial exposure.
+        IPOPT tolerance on the objective scaled by the initial exposure, in (0, 1).
     max_iter : int
-        IPOPT iteration limit.
+        IPOPT iteration limit, 1 to 1000000.
+    guard : float
+        Mesh guard (>= 0; 0 = off): no segment longer than ``guard`` times the distance
+        of its start from a radar.
+
+    Every coordinate, length and weight must be a finite number of magnitude at most
+    :data:`~uavtraj.scenario.NUMBER_LIMIT`; ``speed`` at least its inverse.
 
     Returns
     -------
     DirectSolution
-        Solver failures and iteration limits are a ``status``, not an exception.
+        Solver failures and iteration limits are a ``status``, not an exception; so are
+        answers that are no minimum (``degenerate``, ``unbounded``: see the module text).
 
     Raises
     ------
@@ -258,13 +326,16 @@ def solve_direct(start: Sequence[float], goal: Sequence[float], radars: Any, str
     pos, s = threat_positions(radars, strengths)
     if pos.shape[1] != 2:
         raise ScenarioError("the flat-ground problem needs 2D radar positions (x, y) [km]", "radars")
-    if not (math.isfinite(q1) and q1 >= 0):
-        raise ScenarioError(f"must be finite and >= 0, got {q1}", "q1")
-    if not (math.isfinite(speed) and speed > 0):
-        raise ScenarioError(f"must be finite and > 0, got {speed}", "speed")
-    if int(n) != n or n < 2:
-        raise ScenarioError(f"must be an integer >= 2, got {n}", "n")
-    n = int(n)
+    q1 = _finite_number(q1, "q1", low=0.0)
+    speed = _finite_number(speed, "speed", low=1.0 / NUMBER_LIMIT, unit=" [km per time unit]")
+    n = _count(n, "n", low=2, high=100_000)
+    tol = _finite_number(tol, "tol", low=0.0, strict=True)
+    if tol >= 1.0:
+        raise ScenarioError(f"must lie in (0, 1), got {tol}", "tol")
+    max_iter = _count(max_iter, "max_iter", low=1, high=1_000_000)
+    guard = _finite_number(guard, "guard", low=0.0)
+    if max_length is not None:
+        max_length = _finite_number(max_length, "max_length", unit=" [km]")
     keep = s > 0
     pos, s = pos[keep], s[keep]
     for name, p in (("start", a), ("goal", b)):
@@ -282,9 +353,7 @@ def solve_direct(start: Sequence[float], goal: Sequence[float], radars: Any, str
         return DirectSolution(pts, np.arctan2(d[:, 1], d[:, 0]), chord, expo, q1 * chord / speed, q1 * chord,
                               "optimal", 0, 0.0, n, q1, max_length, speed, max_length is not None and
                               max_length <= chord, 0.0, pos, s)
-    guess = _straight_guess(a, b, pos, s) if init is None else np.asarray(init, dtype=float)
-    if guess.ndim != 2 or guess.shape[1] != 2 or len(guess) < 2:
-        raise ScenarioError(f"must have shape (K, 2), got {guess.shape}", "init")
+    guess = _straight_guess(a, b, pos, s) if init is None else _polyline(init, "init")
     guess = np.r_[[a], guess[1:-1], [b]] if len(guess) > 2 else np.array([a, b])
     pts0 = resample(guess, n)
     e0 = polyline_exposure(pts0, pos, s)
@@ -308,8 +377,11 @@ def solve_direct(start: Sequence[float], goal: Sequence[float], radars: Any, str
     h = float(w[-1])
     length = n * h
     expo = polyline_exposure(pts, pos, s, speed)
-    status = _STATUS.get(st["return_status"], f"failed: {st['return_status']}")
+    cost = q1 * length / speed + expo
+    status = _verdict(_STATUS.get(st["return_status"], f"failed: {st['return_status']}"), pts, pos, length, expo,
+                      cost, q1, max_length)
     active = max_length is not None and h >= max_length / n * (1 - 1e-5)
     mult = float(np.array(r["lam_x"]).ravel()[-1]) / (scale * n) if max_length is not None else 0.0
-    return DirectSolution(pts, psi, length, expo, q1 * length / speed + expo, float(r["f"]) / scale / speed, status,
-                          int(st["iter_count"]), elapsed, n, q1, max_length, speed, bool(active), mult, pos, s)
+    return DirectSolution(pts, psi, length, expo, cost, float(r["f"]) / scale / speed, status,
+                          int(st["iter_count"]), elapsed, n, q1, max_length, speed, bool(active), mult, pos, s,
+                          str(st["return_status"]))

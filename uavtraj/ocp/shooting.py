@@ -37,6 +37,7 @@ import numpy as np
 
 from ..errors import ScenarioError, SolverError
 from ..exposure import threat_positions
+from ..scenario import NUMBER_LIMIT, _count, _finite_array, _finite_number
 
 __all__ = ["heading_rate", "Extremal", "ShootingSolution", "integrate_extremal", "shoot", "shoot_multiple",
            "single_radar_shooting"]
@@ -74,8 +75,9 @@ def heading_rate(points: Any, psi: Any, radars: Any, strengths: Any = None, q1: 
     >>> float(heading_rate([1.0, 0.0], np.pi / 2, [(0.0, 0.0)]))   # eq. 3.6.66: 4 sin(alpha)/R
     4.0
     """
-    p = np.asarray(points, dtype=float)
-    ps = np.asarray(psi, dtype=float)
+    p = _finite_array(points, "points", dims=(2,), unit=" [km]")
+    ps = _finite_array(psi, "psi", unit=" [rad]")
+    q1 = _finite_number(q1, "q1", low=0.0)
     pos, s = _radars(radars, strengths)
     r = p[..., None, :] - pos  # (..., M, 2)
     d2 = np.sum(r * r, axis=-1)
@@ -155,6 +157,26 @@ def radar_ode(m: int) -> OdeSpec:
     return OdeSpec(f"radars{m}", z, p, L * ca.vertcat(ca.cos(psi), ca.sin(psi), gn / (q1 + F), F))
 
 
+def _start(v: Any, name: str) -> np.ndarray:
+    p = _finite_array(v, name, dims=(2,), unit=" [km]")
+    if p.shape != (2,):
+        raise ScenarioError(f"must be a finite (x, y) point [km], got shape {p.shape}", name)
+    return p
+
+
+def _length(v: Any) -> float:
+    return _finite_number(v, "length", low=1.0 / NUMBER_LIMIT, unit=" [km]")
+
+
+def _shooting_args(start: Any, goal: Any, q1: Any, speed: Any, tol: Any, max_iter: Any, n_out: Any
+                   ) -> tuple[np.ndarray, np.ndarray, float, float, float, int, int]:
+    """The checked common arguments of :func:`shoot` and :func:`shoot_multiple`."""
+    return (_start(start, "start"), _start(goal, "goal"), _finite_number(q1, "q1", low=0.0),
+            _finite_number(speed, "speed", low=1.0 / NUMBER_LIMIT, unit=" [km per time unit]"),
+            _finite_number(tol, "tol", low=0.0, strict=True, unit=" [km]"), _count(max_iter, "max_iter", high=10_000),
+            _count(n_out, "n_out", low=2, high=1_000_000))
+
+
 def _params(pos: np.ndarray, s: np.ndarray, q1: float) -> np.ndarray:
     return np.r_[pos[:, 0], pos[:, 1], s, q1]
 
@@ -202,9 +224,11 @@ def integrate_extremal(start: Sequence[float], psi0: float, length: float, radar
     Extremal
     """
     pos, s = _radars(radars, strengths)
-    if not (math.isfinite(length) and length > 0):
-        raise ScenarioError(f"must be finite and > 0, got {length}", "length")
-    a = np.asarray(start, dtype=float)
+    length = _length(length)
+    a = _start(start, "start")
+    psi0 = _finite_number(psi0, "psi0", unit=" [rad]")
+    q1 = _finite_number(q1, "q1", low=0.0)
+    n_out = _count(n_out, "n_out", low=2, high=1_000_000)
     return integrate_ode(radar_ode(len(pos)), a, psi0, length, _params(pos, s, q1), n_out)
 
 
@@ -314,8 +338,9 @@ def shoot(start: Sequence[float], goal: Sequence[float], radars: Any, strengths:
         ``converged`` says whether ``tol`` was met; never raises on non-convergence.
     """
     pos, s = _radars(radars, strengths)
-    a = np.asarray(start, dtype=float)
-    b = np.asarray(goal, dtype=float)
+    a, b, q1, speed, tol, max_iter, n_out = _shooting_args(start, goal, q1, speed, tol, max_iter, n_out)
+    psi0 = _finite_number(psi0, "psi0", unit=" [rad]")
+    length = _length(length)
     q = _params(pos, s, q1)
     f = radar_ode(len(pos)).miss_function()
     u, m, e, it = _newton(f, (a, b, q), np.array([psi0, length], dtype=float), tol, max_iter)
@@ -346,6 +371,9 @@ def single_radar_shooting(r0: float, rf: float, theta_f: float, *, strength: flo
     from .single_radar import single_radar_path
 
     ref = single_radar_path(r0, rf, theta_f, strength=strength, speed=speed)  # validates; raises for >= pi/3
+    r0, rf, theta_f = ref.r0, ref.rf, ref.theta_f
+    n_scan = _count(n_scan, "n_scan", low=2, high=100_000)
+    n_out = _count(n_out, "n_out", low=2, high=1_000_000)
     a = ref.start
     b = ref.goal
     radar = [(0.0, 0.0)]
@@ -452,12 +480,16 @@ def shoot_multiple(start: Sequence[float], goal: Sequence[float], radars: Any, s
         terminal residual [km, rad].
     """
     pos, s = _radars(radars, strengths)
-    a = np.asarray(start, dtype=float)
-    b = np.asarray(goal, dtype=float)
+    a, b, q1, speed, tol, max_iter, n_out = _shooting_args(start, goal, q1, speed, tol, max_iter, n_out)
     q = _params(pos, s, q1)
-    G = np.asarray(guess, dtype=float)
-    ps = np.asarray(psi_guess, dtype=float)
-    K = int(arcs)
+    G = _finite_array(guess, "guess", dims=(2,), unit=" [km]")
+    if G.ndim != 2 or len(G) < 2:
+        raise ScenarioError(f"must have shape (N + 1 >= 2, 2) [km], got {G.shape}", "guess")
+    ps = _finite_array(psi_guess, "psi_guess", unit=" [rad]").ravel()
+    if len(ps) not in (len(G), len(G) - 1) or len(ps) < 2:
+        raise ScenarioError(f"must hold {len(G) - 1} or {len(G)} headings, got {len(ps)}", "psi_guess")
+    length = _length(length)
+    K = _count(arcs, "arcs", low=1, high=10_000)
     u, R, e, it, ext = ms_solve(radar_ode(len(pos)), a, b, q, guess=G, psi_guess=ps, duration=length, arcs=K,
                                 tol=tol, max_iter=max_iter, n_out=n_out)
     miss = float(np.max(np.abs(R)))

@@ -41,21 +41,33 @@ from functools import cached_property
 import numpy as np
 
 from ..errors import NoSolutionError, ScenarioError
+from ..scenario import NUMBER_LIMIT, _count, _finite_array, _finite_number
 
-__all__ = ["SingleRadarPath", "single_radar_path", "chord_cost", "theorem2_radius", "infimum_cost"]
+__all__ = ["SingleRadarPath", "single_radar_path", "chord_cost", "theorem2_radius", "infimum_cost", "POSITIVE_MIN",
+           "POSITIVE_MAX"]
 
 THETA_MAX = math.pi / 3  #: no minimiser for theta_f >= pi/3 (3.6.77, 3.6.83)
 
 
+#: Distances, strengths and speeds of the closed form lie in [POSITIVE_MIN, POSITIVE_MAX]: then
+#: (R0/Rf)^3 and R^-3 stay within 1e72 and nothing in eqs. 3.6.74-3.6.84 overflows.
+POSITIVE_MIN, POSITIVE_MAX = 1.0 / NUMBER_LIMIT, NUMBER_LIMIT
+
+
 def _positive(value: float, name: str) -> float:
+    unit = " [km]" if name in ("r0", "rf") else (" [km per time unit]" if name == "speed" else "")
     try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ScenarioError(f"must be a number, got {value!r}", name) from None
-    if not math.isfinite(v) or v <= 0:
-        hint = " (an end point on the radar has infinite exposure)" if name in ("r0", "rf") else ""
-        raise ScenarioError(f"must be finite and > 0, got {value!r}{hint}", name)
-    return v
+        return _finite_number(value, name, low=POSITIVE_MIN, limit=POSITIVE_MAX, unit=unit)
+    except ScenarioError as e:
+        at_radar = isinstance(value, (int, float)) and not isinstance(value, bool) and value < POSITIVE_MIN
+        if name not in ("r0", "rf") or not at_radar:
+            raise
+        msg = str(e)[len(name) + 2:]
+        raise ScenarioError(f"{msg} (an end point on the radar has infinite exposure)", name) from None
+
+
+def _angle(value: float, name: str) -> float:
+    return _finite_number(value, name, unit=" [rad]")
 
 
 @dataclass(frozen=True)
@@ -97,7 +109,7 @@ class SingleRadarPath:
         theta : float or ndarray
             Polar angle(s) in ``[0, theta_f]`` [rad].
         """
-        th = np.asarray(theta, dtype=float)
+        th = _finite_array(theta, "theta", unit=" [rad]")
         if np.any(th < -1e-15) or np.any(th > self.theta_f + 1e-15):
             raise ScenarioError(f"must lie in [0, theta_f = {self.theta_f}]", "theta")
         if self.radial:
@@ -141,8 +153,7 @@ class SingleRadarPath:
 
         Equally spaced in polar angle (in distance for the radial case).
         """
-        if n < 2:
-            raise ScenarioError(f"must be >= 2, got {n}", "n")
+        n = _count(n, "n", low=2, high=10_000_000)
         if self.radial:
             r = np.linspace(self.r0, self.rf, n)
             return np.c_[r, np.zeros(n)]
@@ -168,13 +179,14 @@ def single_radar_path(r0: float, rf: float, theta_f: float, *, strength: float =
     Parameters
     ----------
     r0, rf : float
-        Distances of A and B from the radar [km], > 0.
+        Distances of A and B from the radar [km], in ``[1e-12, 1e12]``
+        (:data:`POSITIVE_MIN`, :data:`POSITIVE_MAX`).
     theta_f : float
         Angle AOB [rad] in ``[0, pi/3)``.
     strength : float
-        Radar strength ``s`` > 0.
+        Radar strength ``s``, in ``[1e-12, 1e12]``.
     speed : float
-        Constant speed ``v`` > 0 [km per time unit].
+        Constant speed ``v`` [km per time unit], in ``[1e-12, 1e12]``.
 
     Returns
     -------
@@ -187,7 +199,8 @@ def single_radar_path(r0: float, rf: float, theta_f: float, *, strength: float =
         eq. 3.6.83, needs paths of unbounded length); the message names the missing
         constraint.
     ScenarioError
-        For non-positive distances, strength or speed, or an angle outside ``[0, pi]``.
+        For distances, strength or speed that are not numbers in ``[1e-12, 1e12]``, or an
+        angle outside ``[0, pi]``.
 
     Examples
     --------
@@ -202,11 +215,8 @@ def single_radar_path(r0: float, rf: float, theta_f: float, *, strength: float =
     rf = _positive(rf, "rf")
     strength = _positive(strength, "strength")
     speed = _positive(speed, "speed")
-    try:
-        th = float(theta_f)
-    except (TypeError, ValueError):
-        raise ScenarioError(f"must be a number, got {theta_f!r}", "theta_f") from None
-    if not math.isfinite(th) or th < 0 or th > math.pi:
+    th = _angle(theta_f, "theta_f")
+    if th < 0 or th > math.pi:
         raise ScenarioError(f"must be the angle AOB in [0, pi] rad, got {theta_f!r}", "theta_f")
     if th >= THETA_MAX:
         inf = infimum_cost(r0, rf, strength=strength, speed=speed)
@@ -232,6 +242,9 @@ def chord_cost(r0: float, rf: float, theta_f: float, *, strength: float = 1.0, s
     >>> round(chord_cost(1.0, 1.0, np.pi / 3), 12) == round(infimum_cost(1.0, 1.0), 12)
     True
     """
+    r0, rf, strength, speed = (_positive(v, k) for v, k in ((r0, "r0"), (rf, "rf"), (strength, "strength"),
+                                                            (speed, "speed")))
+    theta_f = _angle(theta_f, "theta_f")
     a, b = r0**-3, rf**-3
     return strength / (3.0 * speed) * math.sqrt(max(a * a + b * b - 2.0 * a * b * math.cos(3.0 * theta_f), 0.0))
 
@@ -239,11 +252,15 @@ def chord_cost(r0: float, rf: float, theta_f: float, *, strength: float = 1.0, s
 def infimum_cost(r0: float, rf: float, *, strength: float = 1.0, speed: float = 1.0) -> float:
     r""":math:`\frac{s}{3v}(R_0^{-3} + R_f^{-3})` (eq. 3.6.83): the cost of flying radially out from A to
     infinity and back in to B, the infimum for every :math:`\theta_f \ge \pi/3`."""
+    r0, rf, strength, speed = (_positive(v, k) for v, k in ((r0, "r0"), (rf, "rf"), (strength, "strength"),
+                                                            (speed, "speed")))
     return strength / (3.0 * speed) * (r0**-3 + rf**-3)
 
 
 def theorem2_radius(r0: float, theta_f: float, theta: float | np.ndarray) -> np.ndarray:
     r"""Theorem 2 (eq. 3.6.84): :math:`R^* = R_0\sqrt[3]{\cos(3\theta - 3\theta_f/2)/\cos(3\theta_f/2)}`
     for :math:`R_0 = R_f`."""
-    th = np.asarray(theta, dtype=float)
+    r0 = _positive(r0, "r0")
+    theta_f = _angle(theta_f, "theta_f")
+    th = _finite_array(theta, "theta", unit=" [rad]")
     return r0 * np.cbrt(np.cos(3.0 * th - 1.5 * theta_f) / math.cos(1.5 * theta_f))

@@ -47,7 +47,8 @@ import casadi as ca
 import numpy as np
 
 from ..errors import ScenarioError
-from .direct import IPOPT_QUIET, resample, shooting_variables
+from ..scenario import NUMBER_LIMIT, _count, _finite_array, _finite_number
+from .direct import IPOPT_QUIET, _point, _polyline, resample, shooting_variables
 from .shooting import Extremal, OdeSpec, ms_solve
 
 __all__ = ["GaussianTerrain", "TerrainProblem", "TerrainSolution", "terrain_ode", "heading_rate_terrain",
@@ -71,11 +72,17 @@ class GaussianTerrain:
     base: float = 0.0
 
     def __post_init__(self) -> None:
+        if not isinstance(self.hills, (list, tuple)):
+            raise ScenarioError(f"must be a list of (x, y, height, width), got {type(self.hills).__name__}", "hills")
+        hills = []
         for i, hl in enumerate(self.hills):
-            if len(hl) != 4 or not all(math.isfinite(float(v)) for v in hl):
+            if not isinstance(hl, (list, tuple, np.ndarray)) or len(hl) != 4:
                 raise ScenarioError("must be four finite numbers (x, y, height, width)", f"hills[{i}]")
-            if not float(hl[3]) > 0:
-                raise ScenarioError(f"width must be > 0, got {hl[3]}", f"hills[{i}]")
+            x, y, h = (_finite_number(v, f"hills[{i}]", unit=" [km]") for v in hl[:3])
+            w = _finite_number(hl[3], f"hills[{i}]", low=1.0 / NUMBER_LIMIT, unit=" [km]")
+            hills.append((x, y, h, w))
+        object.__setattr__(self, "hills", tuple(hills))
+        object.__setattr__(self, "base", _finite_number(self.base, "base", unit=" [km]"))
 
     @property
     def params(self) -> np.ndarray:
@@ -134,14 +141,15 @@ class TerrainProblem:
     speed: float = 1.0
 
     def __post_init__(self) -> None:
-        if not (math.isfinite(self.q1) and self.q1 >= 0 and math.isfinite(self.q2) and self.q2 >= 0):
-            raise ScenarioError("q1 and q2 must be finite and >= 0", "q1")
+        if not isinstance(self.terrain, GaussianTerrain):
+            raise ScenarioError(f"must be a GaussianTerrain, got {type(self.terrain).__name__}", "terrain")
+        object.__setattr__(self, "q1", _finite_number(self.q1, "q1", low=0.0))
+        object.__setattr__(self, "q2", _finite_number(self.q2, "q2", low=0.0))
         if self.q1 == 0 and self.q2 == 0:
             raise ScenarioError("q1 and q2 are both 0: every path costs nothing", "q1")
-        if not (math.isfinite(self.speed) and self.speed > 0):
-            raise ScenarioError(f"must be finite and > 0, got {self.speed}", "speed")
-        if not math.isfinite(self.clearance):
-            raise ScenarioError("must be finite", "clearance")
+        object.__setattr__(self, "speed", _finite_number(self.speed, "speed", low=1.0 / NUMBER_LIMIT,
+                                                         unit=" [km per time unit]"))
+        object.__setattr__(self, "clearance", _finite_number(self.clearance, "clearance", unit=" [km]"))
 
     def params(self) -> np.ndarray:
         """``[hills..., base + h_c, q1, q2, v]`` for :func:`terrain_ode`."""
@@ -211,11 +219,18 @@ def _law_functions(nh: int) -> tuple[ca.Function, ca.Function]:
 
 def heading_rate_terrain(problem: TerrainProblem, x: float, y: float, psi: float) -> float:
     r""":math:`\dot\psi` of case 1 at ``(x, y, psi)`` [rad per time unit]."""
+    x, y, psi = _xy_psi(x, y, psi)
     return float(_law_functions(len(problem.terrain.hills))[0](x, y, psi, problem.params()))
+
+
+def _xy_psi(x: Any, y: Any, psi: Any) -> tuple[float, float, float]:
+    return (_finite_number(x, "x", unit=" [km]"), _finite_number(y, "y", unit=" [km]"),
+            _finite_number(psi, "psi", unit=" [rad]"))
 
 
 def costates(problem: TerrainProblem, x: float, y: float, psi: float) -> np.ndarray:
     r""":math:`(\lambda_x, \lambda_y)` from :math:`H_\psi = 0`, :math:`H = 0` (computed; cf. eqs. 3.5.47-3.5.48)."""
+    x, y, psi = _xy_psi(x, y, psi)
     return np.array(_law_functions(len(problem.terrain.hills))[1](x, y, psi, problem.params())).ravel()
 
 
@@ -226,7 +241,7 @@ def local_heading(problem: TerrainProblem, points: Any) -> np.ndarray:
     ground direction :math:`\phi` is resolved on the local unit vectors :math:`i, j` of
     eqs. 3.4.29-3.4.30: :math:`\psi = \operatorname{atan2}(t\cdot j, t\cdot i)`.
     """
-    P = np.asarray(points, dtype=float)
+    P = _polyline(points, "points")
     d = np.diff(P, axis=0)
     mid = 0.5 * (P[1:] + P[:-1])
     gx, gy = problem.terrain.gradient(mid[:, 0], mid[:, 1])
@@ -339,11 +354,11 @@ def solve_terrain_direct(problem: TerrainProblem, start: Sequence[float], goal: 
     init : (K, 2), optional
         Initial ground track (default the straight line).
     """
-    a = np.asarray(start, dtype=float)
-    b = np.asarray(goal, dtype=float)
+    a, b = _point(start, "start"), _point(goal, "goal")
     if not np.any(b - a):
         raise ScenarioError("start and goal coincide: the optimal flight is no flight", "goal")
-    guess = resample(np.array([a, b]) if init is None else np.r_[[a], np.asarray(init, dtype=float)[1:-1], [b]], n)
+    n = _count(n, "n", low=2, high=100_000)
+    guess = resample(np.array([a, b]) if init is None else np.r_[[a], _polyline(init, "init")[1:-1], [b]], n)
     w0, lbx, ubx = shooting_variables(guess)
     nx = 2 * (n + 1)
     solver = _direct_solver(int(n), len(problem.terrain.hills))
@@ -376,8 +391,13 @@ def solve_terrain_shooting(problem: TerrainProblem, start: Sequence[float], goal
     arcs : int
         Shooting arcs (1 = single shooting on the initial heading; more = multiple shooting).
     """
-    a = np.asarray(start, dtype=float)
-    b = np.asarray(goal, dtype=float)
+    a, b = _point(start, "start"), _point(goal, "goal")
+    if not np.any(b - a):
+        raise ScenarioError("start and goal coincide: the optimal flight is no flight", "goal")
+    arcs = _count(arcs, "arcs", low=1, high=10_000)
+    n_out = _count(n_out, "n_out", low=2, high=1_000_000)
+    if guess is not None and not isinstance(guess, TerrainSolution):
+        raise ScenarioError(f"must be a TerrainSolution, got {type(guess).__name__}", "guess")
     if guess is None:
         P = np.linspace(a, b, n_out)
         cost, length = _path_cost(problem, P)
@@ -407,6 +427,7 @@ def heading_rate_printed(problem: TerrainProblem, x: float, y: float, psi: float
     with the law derived by automatic differentiation (:func:`heading_rate_terrain`).
     Second derivatives of :math:`G` by central differences (step 1e-6 km).
     """
+    x, y, psi = _xy_psi(x, y, psi)
     t = problem.terrain
     gx, gy = (float(v) for v in t.gradient(x, y))
     e = 1e-6
@@ -423,8 +444,8 @@ def heading_rate_printed(problem: TerrainProblem, x: float, y: float, psi: float
 
 def track_distance(P: Any, Q: Any) -> float:
     """Largest distance from a point of track ``P`` (N, 2) to the polyline ``Q`` (K, 2) [km]."""
-    P = np.asarray(P, dtype=float)
-    Q = np.asarray(Q, dtype=float)
+    P = _polyline(P, "P", 1)
+    Q = _polyline(Q, "Q")
     a, d = Q[:-1], np.diff(Q, axis=0)
     dd = np.maximum(np.sum(d * d, axis=1), 1e-300)
     t = np.clip(np.einsum("nkd,kd->nk", P[:, None, :] - a[None], d) / dd, 0.0, 1.0)

@@ -34,6 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ScenarioError
+from ..scenario import _finite_number
 
 __all__ = ["COST_FACTOR", "UNEQUAL", "Geometry", "geometry", "PARAMETER", "VALUES"]
 
@@ -72,7 +73,9 @@ def geometry(scenario: int, value: float) -> Geometry:
     value : float
         P (5 < P), Q (5 < Q) or R (10 < R) [km].
     """
-    v = float(value)
+    if isinstance(scenario, bool) or scenario not in (1, 2, 3):
+        raise ScenarioError(f"must be 1, 2 or 3 (table 3.1), got {scenario!r}", "scenario")
+    v = _finite_number(value, "value", limit=1e6, unit=" [km]")
     if scenario == 1:
         if not v > 5:
             raise ScenarioError(f"P must exceed 5 (radars cross at P = 5), got {v}", "value")

@@ -39,7 +39,8 @@ import numpy as np
 
 from ..errors import NoSolutionError, ScenarioError
 from ..exposure import polyline_exposure, threat_positions
-from .direct import DirectSolution, resample, solve_direct
+from ..scenario import _count, _finite_array, _finite_number
+from .direct import DirectSolution, _point, _polyline, resample, solve_direct
 from .shooting import ShootingSolution
 
 __all__ = ["winding", "sides", "passing_class", "class_guesses", "LocalOptimum", "multistart",
@@ -60,7 +61,7 @@ def winding(points: Any, radars: Any) -> np.ndarray:
     ndarray of int (M,)
         0 for a radar on the same side as for the straight line AB.
     """
-    pts = np.asarray(points, dtype=float)
+    pts = _polyline(points, "points")
     a, b = pts[0], pts[-1]
     d = b - a
     L = float(np.linalg.norm(d))
@@ -83,7 +84,7 @@ def sides(points: Any, radars: Any) -> tuple[str, ...]:
     Exact for paths whose loop with BA winds at most once around each radar; a radar on
     the line AB counts as ``'L'`` for the straight line.
     """
-    pts = np.asarray(points, dtype=float)
+    pts = _polyline(points, "points")
     pos, _ = threat_positions(radars)
     a, b = pts[0], pts[-1]
     d = b - a
@@ -106,7 +107,7 @@ def passing_class(points: Any, radars: Any) -> str:
     ``around-left`` / ``around-right``: both radars on the path's left / right.  For other
     numbers of radars the side string itself (``'LRL'``) is returned.
     """
-    pts = np.asarray(points, dtype=float)
+    pts = _polyline(points, "points")
     sd = sides(pts, radars)
     if len(sd) != 2:
         return "".join(sd)
@@ -125,13 +126,14 @@ def class_guesses(start: Sequence[float], goal: Sequence[float], radars: Any) ->
     the chosen side, at a margin of 0.4 times the smallest distance between radars or to
     an end point.
     """
-    a = np.asarray(start, dtype=float)
-    b = np.asarray(goal, dtype=float)
+    a, b = _point(start, "start"), _point(goal, "goal")
     pos, _ = threat_positions(radars)
     d = b - a
     L = float(np.linalg.norm(d))
     if L == 0:
         raise ScenarioError("start and goal coincide: the optimal path is to stay put", "goal")
+    if len(pos) == 0 or len(pos) > 16:
+        raise ScenarioError(f"needs 1 to 16 radars (2**M classes), got {len(pos)}", "radars")
     u = d / L
     nrm = np.array([-u[1], u[0]])
     dist = [np.linalg.norm(pos - a, axis=1).min(), np.linalg.norm(pos - b, axis=1).min()]
@@ -173,7 +175,23 @@ def has_minimiser(sol: DirectSolution, *, factor: int = 2, grow: float = 0.01,
     -------
     (bool, DirectSolution)
         The verdict and the finer solution.
+
+    Raises
+    ------
+    ScenarioError
+        ``sol`` has coincident end points (there is no detour to diagnose), or bad
+        ``factor`` (an integer 2 to 100), ``grow`` or ``shrink`` (finite, >= 0).
     """
+    if not isinstance(sol, DirectSolution):
+        raise ScenarioError(f"must be a DirectSolution, got {type(sol).__name__}", "sol")
+    factor = _count(factor, "factor", low=2, high=100)
+    grow = _finite_number(grow, "grow", low=0.0)
+    shrink = _finite_number(shrink, "shrink", low=0.0)
+    if not np.any(sol.goal != sol.start):
+        raise ScenarioError("start and goal coincide: the optimal path is to stay put, there is no passing class "
+                            "to diagnose", "goal")
+    if not sol.length > 0:
+        raise ScenarioError(f"the solution has length {sol.length}: nothing to refine", "sol")
     kw = dict(q1=sol.q1, max_length=sol.max_length, n=factor * sol.n, init=sol.points, speed=sol.speed)
     fine = solve_direct(sol.start, sol.goal, sol.radars, sol.strengths, **kw)
     label = passing_class(sol.points, sol.radars)
@@ -270,6 +288,9 @@ def mesh_refinement(start: Sequence[float], goal: Sequence[float], radars: Any, 
         ``order`` (observed convergence order of the exposure from the last three meshes),
         ``exposure_extrapolated`` (Richardson with that order), ``length_extrapolated``.
     """
+    ns = [_count(n, "ns", low=2, high=100_000) for n in ns]
+    if not ns:
+        raise ScenarioError("give at least one mesh size", "ns")
     rows = []
     guess = init
     for n in ns:
@@ -359,6 +380,12 @@ abla F\cdot n/(q_1+F)` at every vertex (second-order small);
 
     from .shooting import _params, heading_rate, radar_ode, shoot_multiple
 
+    if not isinstance(sol, DirectSolution):
+        raise ScenarioError(f"must be a DirectSolution, got {type(sol).__name__}", "sol")
+    if arcs is not None:
+        arcs = _count(arcs, "arcs", low=1, high=10_000)
+    if not (sol.length > 0 and len(sol.radars)):
+        raise ScenarioError("needs a solution of positive length among radars", "sol")
     n = sol.n
     h = sol.length / n
     psi = np.unwrap(sol.psi)
@@ -411,10 +438,11 @@ def detour_sweep(start: Sequence[float], goal: Sequence[float], radars: Any, str
     strictly; in a class with a minimiser of length ``l*`` the bound stops binding for
     ``L > l*`` and the cost is flat.
     """
+    lengths = [_finite_number(L, "lengths", unit=" [km]") for L in lengths]
     out = []
     guess = init
     for L in lengths:
-        sol = solve_direct(start, goal, radars, strengths, q1=q1, max_length=float(L), n=n, init=guess)
+        sol = solve_direct(start, goal, radars, strengths, q1=q1, max_length=L, n=n, init=guess)
         out.append(sol)
         guess = sol.points
     return out
@@ -426,8 +454,12 @@ def check_single_radar_existence(start: Sequence[float], goal: Sequence[float], 
     With exposure alone and no length bound, a single radar admits a least-exposure path
     only if A and B subtend less than 60 degrees at it (either way round is worse).
     """
-    a = np.asarray(start, dtype=float) - np.asarray(radar, dtype=float)[:2]
-    b = np.asarray(goal, dtype=float) - np.asarray(radar, dtype=float)[:2]
+    r = _finite_array(radar, "radar", dims=(2, 3), unit=" [km]")
+    if r.ndim != 1:
+        raise ScenarioError(f"must be one radar (x, y[, z]) [km], got shape {r.shape}", "radar")
+    r = r[:2]
+    a = _point(start, "start") - r
+    b = _point(goal, "goal") - r
     ang = math.atan2(abs(a[0] * b[1] - a[1] * b[0]), float(a @ b))
     if ang >= math.pi / 3:
         raise NoSolutionError(
@@ -456,13 +488,14 @@ def solve_between(start: Sequence[float], goal: Sequence[float], radars: Any, st
     """
     pos, _ = threat_positions(radars)
     guesses = []
-    line = np.array([start, goal], dtype=float)
+    line = np.array([_point(start, "start"), _point(goal, "goal")])
     if passing_class(line, pos) == "between" and np.isfinite(polyline_exposure(line, pos)):
         guesses.append(line)
     cg = class_guesses(start, goal, pos).get("between")
     if cg is not None:
         guesses.append(cg)
-    guesses += [np.asarray(g, dtype=float) for g in inits if passing_class(np.asarray(g, float), pos) == "between"]
+    inits = [_polyline(g, f"inits[{i}]") for i, g in enumerate(inits)]
+    guesses += [g for g in inits if passing_class(g, pos) == "between"]
     if not guesses:
         raise ScenarioError("no initial guess passes between the radars", "radars")
     for g in guesses:
