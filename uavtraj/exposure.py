@@ -57,7 +57,7 @@ __all__ = [
 ]
 
 
-def threat_positions(threats: Any, strengths: Any = None) -> tuple[np.ndarray, np.ndarray]:
+def threat_positions(threats: Any, strengths: Any = None, *, name: str = "threats") -> tuple[np.ndarray, np.ndarray]:
     """Normalise ``threats`` to ``(positions (M, D), strengths (M,))``.
 
     Parameters
@@ -67,6 +67,8 @@ def threat_positions(threats: Any, strengths: Any = None) -> tuple[np.ndarray, n
         Radar positions [km].
     strengths : array_like (M,), optional
         Radar strengths (>= 0); default: the threats' own strengths, or 1.
+    name : str
+        Name of the threats argument in error messages (``"radars"`` in :mod:`uavtraj.ocp`).
 
     Raises
     ------
@@ -85,12 +87,12 @@ def threat_positions(threats: Any, strengths: Any = None) -> tuple[np.ndarray, n
         pos = np.array([t.position for t in threats], dtype=float)
         own = np.array([t.strength for t in threats], dtype=float)
     else:
-        pos = _finite_array(threats, "threats", unit=" [km]")
+        pos = _finite_array(threats, name, unit=" [km]")
         if pos.size == 0:
             pos = pos.reshape(0, 2)
     pos = np.atleast_2d(pos)
     if pos.ndim != 2 or pos.shape[1] not in (2, 3):
-        raise ScenarioError(f"threat positions must have shape (M, 2) or (M, 3), got {pos.shape}", "threats")
+        raise ScenarioError(f"threat positions must have shape (M, 2) or (M, 3), got {pos.shape}", name)
     if strengths is None:
         s = own if own is not None else np.ones(len(pos))
     else:

@@ -155,8 +155,10 @@ def _finite_array(value: Any, name: str, *, dims: tuple[int, ...] | None = None,
     """
     try:
         arr = np.asarray(value)
-        if arr.dtype.kind == "O":  # mixed Python numbers, or something that is not a number
-            if any(isinstance(x, (bool, np.bool_, str, bytes)) for x in arr.flat):
+        if arr.dtype.kind == "O" or (isinstance(value, (list, tuple)) and arr.dtype.kind in "iuf"):
+            # NumPy turns [True, 2.5] into [1.0, 2.5] and mixed objects into an object array: look at each entry
+            obj = arr if arr.dtype.kind == "O" else np.asarray(value, dtype=object)
+            if any(isinstance(x, (bool, np.bool_, str, bytes)) for x in obj.flat):
                 raise TypeError
             arr = arr.astype(float)
     except (TypeError, ValueError, OverflowError):

@@ -114,20 +114,28 @@ def segment_threat_cost(A: Any, B: Any, threats: Any, strengths: Any = None, *, 
     Returns
     -------
     ndarray (N,)
+
+    Raises
+    ------
+    ScenarioError
+        An unknown rule, or bad numbers (every argument is checked, used by the rule or not).
     """
+    if rule not in RULES:
+        raise ScenarioError(f"unknown rule {rule!r}; use one of {RULES}", "rule")
+    A = np.atleast_2d(_finite_array(A, "A", dims=(2, 3), unit=" [km]"))
+    B = np.atleast_2d(_finite_array(B, "B", dims=(2, 3), unit=" [km]"))
+    speed = _finite_number(speed, "speed", low=1.0 / NUMBER_LIMIT, unit=" [km per time unit]")
+    step = _finite_number(step, "step", low=1.0 / NUMBER_LIMIT, unit=" [km]")
     if rule == "exact":
         return segment_exposure(A, B, threats, strengths, speed)
     if rule == "three-point":
         from ..exposure import threat_positions
 
         pos, s = threat_positions(threats, strengths)
-        A = np.atleast_2d(np.asarray(A, dtype=float))
         if A.shape[1] == 2:
             pos = pos[:, :2]
         return three_point_edge_cost(A, B, pos, s)
-    if rule == "risk":
-        return risk_integral(A, B, threats, model=model, step=step)
-    raise ScenarioError(f"unknown rule {rule!r}; use one of {RULES}", "rule")
+    return risk_integral(A, B, threats, model=model, step=step)
 
 
 def edge_segments(G: nx.Graph, height: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

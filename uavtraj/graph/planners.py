@@ -124,7 +124,7 @@ def _weight_k(k: Any) -> float:
 
 def fictitious_sites(area: Any, n: int, rng: np.random.Generator) -> np.ndarray:
     """``n`` zero-strength fictitious threat sites, uniform in the area (6.5.2 step 2) [km]; ``n <= 100000``."""
-    n = _count(n, "n_fictitious", high=100_000)
+    n = _count(n, "n", high=100_000)
     return rng.uniform([area.xmin, area.ymin], [area.xmax, area.ymax], size=(n, 2))
 
 

@@ -33,7 +33,7 @@ import networkx as nx
 import numpy as np
 
 from ..errors import InfeasibleError, ScenarioError
-from ..scenario import _describe
+from ..scenario import _describe, _finite_array
 
 __all__ = ["dijkstra_path", "backward_dp", "dp_path", "printed_dp", "printed_dp_counterexample", "arc_arrays"]
 
@@ -141,7 +141,13 @@ def backward_dp(G: nx.Graph, target: Hashable, weight: str = "cost") -> tuple[np
 
 def dp_path(G: nx.Graph, source: Hashable, succ: np.ndarray) -> list:
     """Follow the successors of :func:`backward_dp` from ``source`` to the target."""
+    if source not in G:
+        raise ScenarioError(f"node {source!r} is not in the graph", "source")
     nodes = list(G.nodes())
+    arr = _finite_array(succ, "succ")
+    if arr.shape != (len(nodes),) or np.any(arr != np.floor(arr)) or np.any((arr < -1) | (arr >= len(nodes))):
+        raise ScenarioError(f"must be {len(nodes)} node indices (or -1), as backward_dp returns them", "succ")
+    succ = arr.astype(int)
     i = nodes.index(source)
     path = [i]
     while succ[path[-1]] >= 0:
@@ -154,13 +160,18 @@ def dp_path(G: nx.Graph, source: Hashable, succ: np.ndarray) -> list:
 def printed_dp(G: nx.Graph, target: Hashable, weight: str = "cost") -> tuple[dict, dict]:
     """The DP of 6.3.2 exactly as printed (Steps 1-4), for the erratum: may be wrong.
 
-    Nodes of a level are scanned in ``G``'s node order.
+    Nodes of a level are scanned in ``G``'s node order.  Costs are checked as in
+    :func:`arc_arrays`.
 
     Returns
     -------
     (cost, pred)
         Dicts node -> the label's cost and the label's first component.
     """
+    if target not in G:
+        raise ScenarioError(f"node {target!r} is not in the graph", "target")
+    for u, v, d in G.edges(data=True):
+        _cost(d.get(weight, 1.0), weight, u, v)
     cost: dict[Any, float] = {v: np.inf for v in G}
     pred: dict[Any, Any] = {v: None for v in G}
     cost[target] = 0.0

@@ -29,7 +29,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from ..errors import ScenarioError
-from ..exposure import polyline_exposure, radar_cost
+from ..exposure import polyline_exposure, radar_cost, threat_positions
 from ..scenario import _count, _finite_number
 from .direct import _point
 
@@ -76,7 +76,8 @@ def straight_line(start: Sequence[float], goal: Sequence[float], radars: Any, st
                   speed: float = 1.0) -> ComparisonPath:
     """The straight line AB and its exact exposure."""
     wp = np.array([_pt(start, "start"), _pt(goal, "goal")])
-    return ComparisonPath("line", wp, wp, _polylen(wp), polyline_exposure(wp, radars, strengths, speed))
+    pos, s = threat_positions(radars, strengths, name="radars")
+    return ComparisonPath("line", wp, wp, _polylen(wp), polyline_exposure(wp, pos, s, speed))
 
 
 def bisector_path(start: Sequence[float], goal: Sequence[float], r1: Sequence[float], r2: Sequence[float],
@@ -144,6 +145,7 @@ def apollonius_path(start: Sequence[float], goal: Sequence[float], r1: Sequence[
 
     a, b = _pt(start, "start"), _pt(goal, "goal")
     n_arc = _count(n_arc, "n_arc", low=2, high=10_000_000)
+    speed = _finite_number(speed, "speed", low=1e-12, unit=" [km per time unit]")
     c, rho = apollonius_circle(r1, r2, a1, a2)
     radars = np.array([r1, r2], dtype=float)
     s = np.array([a1, a2], dtype=float)

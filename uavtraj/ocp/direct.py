@@ -323,7 +323,7 @@ def solve_direct(start: Sequence[float], goal: Sequence[float], radars: Any, str
         through a radar, ``n < 2``.
     """
     a, b = _point(start, "start"), _point(goal, "goal")
-    pos, s = threat_positions(radars, strengths)
+    pos, s = threat_positions(radars, strengths, name="radars")
     if pos.shape[1] != 2:
         raise ScenarioError("the flat-ground problem needs 2D radar positions (x, y) [km]", "radars")
     q1 = _finite_number(q1, "q1", low=0.0)

@@ -46,7 +46,7 @@ _TOL = 1e-12  # CVODES relative and absolute tolerance
 
 
 def _radars(radars: Any, strengths: Any) -> tuple[np.ndarray, np.ndarray]:
-    pos, s = threat_positions(radars, strengths)
+    pos, s = threat_positions(radars, strengths, name="radars")
     if pos.shape[1] != 2:
         raise ScenarioError("the flat-ground heading law needs 2D radar positions (x, y) [km]", "radars")
     keep = s > 0  # a radar of zero strength costs nothing: drop it

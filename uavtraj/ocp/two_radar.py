@@ -70,7 +70,7 @@ def winding(points: Any, radars: Any) -> np.ndarray:
     eps = 1e-9 * max(1.0, L)
     off = eps * np.array([d[1], -d[0]]) / L if L > 0 else np.zeros(2)
     loop = np.r_[pts, [b + off, a + off], pts[:1]]
-    pos, _ = threat_positions(radars)
+    pos, _ = threat_positions(radars, name="radars")
     r = loop[None, :, :] - pos[:, None, :2]
     ang = np.arctan2(r[..., 1], r[..., 0])
     dth = np.diff(ang, axis=1)
@@ -85,7 +85,7 @@ def sides(points: Any, radars: Any) -> tuple[str, ...]:
     the line AB counts as ``'L'`` for the straight line.
     """
     pts = _polyline(points, "points")
-    pos, _ = threat_positions(radars)
+    pos, _ = threat_positions(radars, name="radars")
     a, b = pts[0], pts[-1]
     d = b - a
     cr = d[0] * (pos[:, 1] - a[1]) - d[1] * (pos[:, 0] - a[0])
@@ -127,7 +127,7 @@ def class_guesses(start: Sequence[float], goal: Sequence[float], radars: Any) ->
     an end point.
     """
     a, b = _point(start, "start"), _point(goal, "goal")
-    pos, _ = threat_positions(radars)
+    pos, _ = threat_positions(radars, name="radars")
     d = b - a
     L = float(np.linalg.norm(d))
     if L == 0:
@@ -486,7 +486,7 @@ def solve_between(start: Sequence[float], goal: Sequence[float], radars: Any, st
     ScenarioError
         If no initial guess passes between the radars.
     """
-    pos, _ = threat_positions(radars)
+    pos, _ = threat_positions(radars, name="radars")
     guesses = []
     line = np.array([_point(start, "start"), _point(goal, "goal")])
     if passing_class(line, pos) == "between" and np.isfinite(polyline_exposure(line, pos)):
