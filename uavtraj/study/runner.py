@@ -465,8 +465,10 @@ def _locked(outdir: Path) -> Iterator[None]:
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
-            raise ScenarioError(f"in use by process {_lock_holder(fd)}; wait for that study to end or choose "
-                                f"another output directory", str(outdir)) from None
+            pid = _lock_holder(fd)
+            who = f"process {pid}" if pid else "another process"
+            raise ScenarioError(f"in use by {who}; wait for that study to end or choose another output directory",
+                                str(outdir)) from None
         try:
             try:
                 os.ftruncate(fd, 0)
@@ -484,7 +486,7 @@ def _locked(outdir: Path) -> Iterator[None]:
         os.close(fd)
 
 
-def _lock_holder(fd: int) -> str:
+def _lock_holder(fd: int) -> str | None:
     """PID written in a lock file by its holder (who may be a moment from writing it)."""
     for _ in range(20):
         try:
@@ -494,7 +496,7 @@ def _lock_holder(fd: int) -> str:
         if pid.isdigit():
             return pid
         time.sleep(0.01)
-    return "(unknown)"
+    return None
 
 
 # -- signals --------------------------------------------------------------------------------
@@ -562,11 +564,17 @@ def _worker_init() -> None:
 
     The workers start with SIGINT and SIGTERM blocked (see :meth:`_LocalPool.start`), so a
     Ctrl-C to the process group while they import is held; it is dropped here, and
-    SIGTERM is unblocked with its default action (the worker ends quietly).
+    SIGTERM is unblocked with its default action (the worker ends quietly).  Progress
+    bars in a worker lock within the worker only.
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     if hasattr(signal, "pthread_sigmask"):
         signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
+    from tqdm import tqdm
+
+    # A planner's tqdm bar would otherwise make a multiprocessing lock, which the resource
+    # tracker reports as leaked when an interrupted study ends the worker.
+    tqdm.set_lock(threading.RLock())
 
 
 @contextmanager
@@ -650,6 +658,7 @@ class _LocalPool(_Runner):
         if ex is None:
             return
         self.ex = None
+        # the executor has no public way to end its workers before Python 3.14 (kill_workers)
         procs = list((ex._processes or {}).values())
         manager = ex._executor_manager_thread
         ex.shutdown(wait=False, cancel_futures=True)
