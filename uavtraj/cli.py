@@ -350,13 +350,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     file, a file that is not UTF-8 -- is one line on stderr and status 2.  Anything else is a
     bug and stays a traceback.
     """
-    parser = build_parser()
     old_term = None
     try:
         old_term = signal.signal(signal.SIGTERM, _raise_interrupt)
     except ValueError:  # not the main thread: leave SIGTERM alone
         pass
     try:
+        parser = build_parser()
         args = parser.parse_args(argv)
         func: Callable[[argparse.Namespace], int] | None = getattr(args, "func", None)
         if func is None:

@@ -66,14 +66,18 @@ def _pmap(func, items: list, workers: int) -> list:
                 out.append(func(it))
                 b.update(1)
         return out
-    from concurrent.futures import ProcessPoolExecutor
+    from ..study.runner import _LocalPool  # workers ignore SIGINT; an interrupt ends them at once
 
-    with ProcessPoolExecutor(max_workers=min(workers, len(items))) as ex, bar(len(items), func.__name__) as b:
-        futs = [ex.submit(func, it) for it in items]
-        out = []
-        for f in futs:
-            out.append(f.result())
-            b.update(1)
+    pool = _LocalPool(items, workers, func)
+    try:
+        pool.start()
+        with bar(len(items), func.__name__) as b:
+            out = []
+            for f in pool.futs:
+                out.append(f.result())
+                b.update(1)
+    finally:
+        pool.close()
     return out
 
 

@@ -44,7 +44,7 @@ def study_records(profile: str) -> tuple[dict[str, Any], ...]:
     methods = [m for m in (*THESIS_METHODS, *EXTRA_METHODS) if m in METHODS]
     out = cache_dir() / "study" / profile
     recs = run_study(n_scenarios(profile), methods, seed=0, out=out, workers=os.cpu_count() or 1, profile=profile,
-                     quiet=True)
+                     quiet=True, wait=True)
     return tuple(recs)
 
 

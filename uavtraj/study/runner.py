@@ -264,7 +264,8 @@ def _progress(total: int, initial: int, quiet: bool):
 
 def run_study(n_scenarios: int = 100, methods: Sequence[str] = ("M1", "M2", "M3", "M4", "M5"), *, seed: int = 0,
               out: str | Path = "results", workers: int | None = None, dask: str | Any | None = None,
-              force: bool = False, profile: str = "full", quiet: bool = False) -> list[dict[str, Any]]:
+              force: bool = False, profile: str = "full", quiet: bool = False,
+              wait: bool = False) -> list[dict[str, Any]]:
     """Run (or resume) the study and return every record, sorted by (method, scenario).
 
     Parameters
@@ -283,9 +284,15 @@ def run_study(n_scenarios: int = 100, methods: Sequence[str] = ("M1", "M2", "M3"
         Address ``SCHEME://HOST:PORT`` of a Dask scheduler (e.g. ``tcp://10.0.0.5:8786``),
         or a Client: run there instead.
     force : bool
-        Recompute records that already exist.
+        Recompute records that already exist.  The old records stay in the file until their
+        new ones are written, so an interrupted forced study loses nothing.
     profile : {"quick", "full"}
         Fidelity of the planners (horizons, resolutions).
+    quiet : bool
+        No progress bar.
+    wait : bool
+        When another study holds ``out``, wait for it to end (and then reuse its records)
+        instead of raising.
 
     Returns
     -------
@@ -329,11 +336,13 @@ def run_study(n_scenarios: int = 100, methods: Sequence[str] = ("M1", "M2", "M3"
         raise ScenarioError(f"cannot create output directory: {e.strerror}", str(outdir)) from None
     tasks = [StudyTask(m, i, seed, profile) for m in methods for i in range(int(n_scenarios))]
     results: dict[tuple[str, int], dict[str, Any]] = {}
-    with _locked(outdir), _SignalGuard() as guard:
+    with _locked(outdir, wait=wait), _SignalGuard() as guard:
         try:
             _run(tasks, results, outdir, guard, workers=workers, dask=dask, force=force, quiet=quiet)
         except _Stop:
             pass
+        finally:
+            _compact(outdir / "records.jsonl")
         if guard.signum is not None:  # also a signal that came after the last record
             how = "rerun without force to resume" if force else "rerun the same command to resume"
             raise Interrupted(f"interrupted: {len(results)} of {len(tasks)} records saved; {how}",
@@ -355,7 +364,7 @@ def _run(tasks: list[StudyTask], results: dict[tuple[str, int], dict[str, Any]],
     bar = _progress(len(tasks), len(tasks) - len(todo), quiet)
     try:
         with guard.deferred():
-            records = _RecordsFile(outdir / "records.jsonl", truncate=force)
+            records = _RecordsFile(outdir / "records.jsonl")
         try:
             def write(rec: dict[str, Any]) -> None:
                 line = (json.dumps(rec, allow_nan=False) + "\n").encode("utf-8")
@@ -382,6 +391,29 @@ def _run(tasks: list[StudyTask], results: dict[tuple[str, int], dict[str, Any]],
 
 
 # -- records file ---------------------------------------------------------------------------
+def _compact(path: Path) -> None:
+    """Rewrite ``records.jsonl`` with the last record of each (method, scenario, seed, profile), atomically.
+
+    A recomputed record is appended after its old one (so that an interrupted run loses
+    nothing); this drops the old ones, and lines that are not records.  A failed rewrite
+    leaves the file as it was, which loads to the same records.
+    """
+    recs, skipped = scan_records(path.parent)
+    last: dict[tuple, dict[str, Any]] = {}
+    for r in recs:
+        key = (r["method"], r["scenario"], str(r.get("seed")), str(r.get("profile")))
+        last.pop(key, None)
+        last[key] = r
+    if len(last) == len(recs) and not skipped:
+        return
+    from .._atomic import atomic_write
+
+    try:
+        atomic_write(path, "".join(json.dumps(r, allow_nan=False) + "\n" for r in last.values()))
+    except OSError:
+        pass
+
+
 class _RecordsFile:
     """``records.jsonl`` opened for appending whole lines.
 
@@ -389,9 +421,9 @@ class _RecordsFile:
     that new records start clean (the torn line is skipped when loading).
     """
 
-    def __init__(self, path: Path, truncate: bool = False):
+    def __init__(self, path: Path):
         self.path = path
-        flags = os.O_WRONLY | os.O_CREAT | os.O_APPEND | (os.O_TRUNC if truncate else 0)
+        flags = os.O_WRONLY | os.O_CREAT | os.O_APPEND
         try:
             self.fd = os.open(path, flags, 0o666)
         except OSError as e:
@@ -442,16 +474,16 @@ def _write_all(fd: int, data: bytes) -> None:
 
 # -- the lock on the output directory -------------------------------------------------------
 @contextmanager
-def _locked(outdir: Path) -> Iterator[None]:
+def _locked(outdir: Path, wait: bool = False) -> Iterator[None]:
     """Hold an exclusive ``flock`` on ``OUT/.lock`` (holding the PID) for the block.
 
     The kernel drops the lock when the holder exits, however it exits: a lock file left by
-    a killed study does not block the next one.
+    a killed study does not block the next one.  With ``wait``, block until the holder ends.
 
     Raises
     ------
     ScenarioError
-        Another process holds the lock (``"in use by process N"``).
+        Another process holds the lock (``"in use by process N"``) and not ``wait``.
     """
     if fcntl is None:  # not POSIX: no lock
         yield
@@ -463,7 +495,7 @@ def _locked(outdir: Path) -> Iterator[None]:
         raise ScenarioError(f"cannot create the lock file: {e.strerror}", str(path)) from None
     try:
         try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            fcntl.flock(fd, fcntl.LOCK_EX | (0 if wait else fcntl.LOCK_NB))
         except BlockingIOError:
             pid = _lock_holder(fd)
             who = f"process {pid}" if pid else "another process"
@@ -568,6 +600,7 @@ def _worker_init() -> None:
     bars in a worker lock within the worker only.
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    os.environ["UAVTRAJ_QUIET"] = "1"  # the study draws the one progress bar
     if hasattr(signal, "pthread_sigmask"):
         signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
     from tqdm import tqdm
@@ -614,10 +647,12 @@ class _Runner:
 
 
 class _LocalPool(_Runner):
-    """Spawned worker processes (a ProcessPoolExecutor)."""
+    """Spawned worker processes (a ProcessPoolExecutor) running ``func`` (default :func:`run_task`)
+    on each task; the workers ignore SIGINT and are ended, not waited for, on an interrupt."""
 
-    def __init__(self, tasks: list[StudyTask], n: int):
+    def __init__(self, tasks: list, n: int, func: Callable[[Any], Any] | None = None):
         super().__init__(tasks)
+        self.func = run_task if func is None else func
         self.n = min(n, len(tasks))
         self.ex: ProcessPoolExecutor | None = None
         self.futs: list[Future] = []
@@ -630,7 +665,7 @@ class _LocalPool(_Runner):
                                       initializer=_worker_init)
         with _signals_blocked():  # the workers are started by submit
             for t in self.tasks:
-                self.futs.append(self.ex.submit(run_task, t))
+                self.futs.append(self.ex.submit(self.func, t))
 
     def __iter__(self) -> Iterator[dict[str, Any]]:
         for f in as_completed(self.futs):
