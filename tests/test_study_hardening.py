@@ -335,3 +335,68 @@ def test_an_unreachable_dask_scheduler_is_a_scenario_error(tmp_path, capsys, mon
 def test_workers_must_be_a_positive_integer(tmp_path, workers):
     with pytest.raises(ScenarioError, match="--workers"):
         run_study(1, ["line"], out=tmp_path, workers=workers, quiet=True)
+
+
+# -- forced runs, compaction, waiting for the lock --------------------------------------------
+@main_thread_only
+def test_an_interrupted_forced_study_loses_no_old_record(tmp_path):
+    """``force`` recomputes, but an old record stays in the file until its new one is written;
+    the file ends with one record per (method, scenario, seed, profile)."""
+    first = run_study(3, ["line"], out=tmp_path, workers=1, quiet=True)
+    old = {r["scenario"]: r for r in first}
+    calls = []
+
+    @register_method("line-then-stop", "the line planner; SIGINT at its second call")
+    def line_then_stop(scenario, profile):
+        calls.append(1)
+        if len(calls) == 3:  # the warm-up call, then scenario 0, then scenario 1 is interrupted
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(30)
+        return METHODS["line"].plan(scenario, profile)
+
+    try:
+        run_study(3, ["line"], out=tmp_path, workers=1, quiet=True)  # nothing to do: all cached
+        with pytest.raises(Interrupted, match="rerun without force"):
+            run_study(3, ["line-then-stop", "line"], out=tmp_path, workers=1, quiet=True, force=True)
+    finally:
+        METHODS.pop("line-then-stop")
+    recs = load_records(tmp_path)
+    keys = [(r["method"], r["scenario"]) for r in recs]
+    assert len(keys) == len(set(keys))  # compacted
+    assert {k for k in keys if k[0] == "line"} == {("line", 0), ("line", 1), ("line", 2)}
+    assert ("line-then-stop", 0) in keys and ("line-then-stop", 1) not in keys
+    for r in recs:  # the recomputed line records carry the same results as the old ones
+        if r["method"] == "line":
+            assert r["length"] == old[r["scenario"]]["length"]
+
+
+def test_compaction_keeps_other_profiles_and_drops_superseded_records(tmp_path):
+    path = tmp_path / "records.jsonl"
+    rec = {"method": "M1", "scenario": 0, "seed": 0, "profile": "quick", "length": 1.0}
+    lines = [rec, {**rec, "profile": "full"}, {**rec, "length": 2.0}, None]
+    path.write_text("".join(json.dumps(x) + "\n" for x in lines))
+    runner._compact(path)
+    got = [json.loads(x) for x in path.read_text().splitlines()]
+    assert got == [{**rec, "profile": "full"}, {**rec, "length": 2.0}]
+
+
+def test_wait_blocks_until_the_other_study_ends(tmp_path):
+    lock = tmp_path / ".lock"
+    fd = os.open(lock, os.O_RDWR | os.O_CREAT)
+    fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    released = []
+
+    def release():
+        time.sleep(0.5)
+        released.append(time.monotonic())
+        fcntl.flock(fd, fcntl.LOCK_UN)
+
+    t = threading.Thread(target=release)
+    t.start()
+    try:
+        recs = run_study(1, ["line"], out=tmp_path, workers=1, quiet=True, wait=True)
+        done = time.monotonic()
+    finally:
+        t.join()
+        os.close(fd)
+    assert len(recs) == 1 and released and done >= released[0]
