@@ -171,7 +171,8 @@ def assign_costs(G: nx.Graph, threats: Any, strengths: Any = None, *, rule: str 
     height : float, optional
         Flight altitude [km]; ``None`` keeps the edges in the plane of the radars.
     scale : float, "auto" or None
-        :math:`\sigma` [km per threat-cost unit]; ``None`` is 1 (as printed).
+        :math:`\sigma` [km per threat-cost unit], finite and >= 0 (no magnitude limit: the
+        automatic scale of a faint radar can be large); ``None`` is 1 (as printed).
 
     Returns
     -------
