@@ -250,7 +250,8 @@ ENV_CASES = [
 @pytest.mark.parametrize("env, needle", ENV_CASES, ids=lambda v: ",".join(f"{k}={x}" for k, x in v.items())
                          if isinstance(v, dict) else v)
 def test_bad_environment(work, capsys, monkeypatch, env, needle):
-    from uavtraj import _env
+    from uavtraj import _env, reproduce
+    from uavtraj.reproduce import _registry
 
     root, s, out = work
     for k, v in env.items():
@@ -258,8 +259,7 @@ def test_bad_environment(work, capsys, monkeypatch, env, needle):
     monkeypatch.setattr(sys.stderr, "isatty", lambda: True)  # the bars would be asked for
     with pytest.raises(uavtraj.ScenarioError, match=needle):
         {"UAVTRAJ_WORKERS": _env.workers, "UAVTRAJ_QUIET": _env.quiet,
-         "UAVTRAJ_PROFILE": uavtraj.reproduce.current_profile,
-         "UAVTRAJ_CACHE": uavtraj.reproduce._registry.cache_dir}[needle]()
+         "UAVTRAJ_PROFILE": reproduce.current_profile, "UAVTRAJ_CACHE": _registry.cache_dir}[needle]()
 
 
 # -- through the installed entry point ----------------------------------------------------------------
@@ -287,6 +287,7 @@ SUBPROCESS_CASES = [
     (["risk-map", "s.toml", "-o", "r.png", "--dpi", "1"], {}, "--dpi"),
     (["risk-map", "s.toml", "-o", "r.png", "--altitude", "nan"], {}, "--altitude"),
     (["reproduce", "fig-5.1", "--profile", "quick"], {"UAVTRAJ_CACHE": "s.toml"}, "UAVTRAJ_CACHE"),
+    (["reproduce", "ex-4.9", "--profile", "quick"], {"UAVTRAJ_WORKERS": "abc"}, "UAVTRAJ_WORKERS"),
     (["study", "--scenarios", "1", "--methods", "M1", "--dask", "notaurl", "--out", "st"], {}, "--dask"),
 ]
 

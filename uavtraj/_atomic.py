@@ -35,7 +35,7 @@ import numpy as np
 
 from .errors import ScenarioError
 
-__all__ = ["atomic_open", "atomic_write", "atomic_savefig", "check_destination", "jsonable", "write_json"]
+__all__ = ["atomic_open", "atomic_write", "atomic_savefig", "check_destination", "probe", "jsonable", "write_json"]
 
 
 def check_destination(path: str | os.PathLike) -> Path:
@@ -53,6 +53,24 @@ def check_destination(path: str | os.PathLike) -> Path:
         kind = "a directory" if stat.S_ISDIR(st.st_mode) else "not a regular file"
         raise ScenarioError(f"cannot write here: {kind}", str(p))
     return p
+
+
+def probe(path: str | os.PathLike) -> None:
+    """Check, before any work, that a temporary file can be created beside ``path``.
+
+    Raises
+    ------
+    OSError
+        It cannot (a read-only or virtual file system, no permission); the message names ``path``.
+    """
+    dest = Path(path)
+    try:
+        fd, tmp = tempfile.mkstemp(dir=dest.parent if str(dest.parent) else ".", prefix=f".{dest.name}.",
+                                   suffix=".tmp")
+    except OSError as e:
+        raise OSError(e.errno, f"cannot write: {e.strerror}", str(dest)) from None
+    os.close(fd)
+    os.unlink(tmp)
 
 
 def _umask() -> int:

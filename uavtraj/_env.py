@@ -20,7 +20,10 @@ from pathlib import Path
 
 from .errors import ScenarioError
 
-__all__ = ["env_int", "quiet", "workers", "WORKERS_RANGE"]
+__all__ = ["env_int", "quiet", "workers", "profile", "check", "WORKERS_RANGE", "PROFILES"]
+
+#: Values of ``UAVTRAJ_PROFILE``.
+PROFILES = ("quick", "full")
 
 #: Range of ``UAVTRAJ_WORKERS``.
 WORKERS_RANGE = (1, 256)
@@ -51,6 +54,21 @@ def quiet() -> bool:
     if raw not in ("", "0", "1"):
         raise ScenarioError(f"must be 0 or 1, got {raw!r}", "UAVTRAJ_QUIET")
     return raw == "1"
+
+
+def profile() -> str:
+    """Fidelity from ``UAVTRAJ_PROFILE`` (``quick`` or ``full``; default ``full``)."""
+    prof = os.environ.get("UAVTRAJ_PROFILE", "full").strip() or "full"
+    if prof not in PROFILES:
+        raise ScenarioError(f"must be one of {PROFILES}, got {prof!r}", "UAVTRAJ_PROFILE")
+    return prof
+
+
+def check() -> None:
+    """Validate the variables every command may read (the CLI calls this first)."""
+    quiet()
+    workers()
+    profile()
 
 
 def cache_root(default: Path) -> Path:

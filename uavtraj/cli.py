@@ -37,7 +37,7 @@ import sys
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
-from ._atomic import atomic_savefig, atomic_write, check_destination
+from ._atomic import atomic_savefig, atomic_write, check_destination, probe
 from .errors import Interrupted, ScenarioError, UavtrajError
 
 __all__ = ["main", "build_parser", "EXIT_OK", "EXIT_NOT_MET", "EXIT_BAD_INPUT", "EXIT_INTERRUPTED"]
@@ -185,7 +185,9 @@ def _writable(path: str, suffixes: tuple[str, ...]) -> Path:
         raise ScenarioError("directory does not exist", str(parent))
     if not parent.is_dir():
         raise ScenarioError("not a directory", str(parent))
-    return check_destination(p)
+    check_destination(p)
+    probe(p)
+    return p
 
 
 # -- parser -----------------------------------------------------------------------------------
@@ -356,8 +358,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ValueError:  # not the main thread: leave SIGTERM alone
         pass
     try:
+        from ._env import check
+
         parser = build_parser()
         args = parser.parse_args(argv)
+        check()
         func: Callable[[argparse.Namespace], int] | None = getattr(args, "func", None)
         if func is None:
             parser.print_help(sys.stderr)

@@ -54,7 +54,7 @@ __all__ = [
     "target_fingerprint",
 ]
 
-PROFILES = ("quick", "full")
+from .._env import PROFILES  # noqa: E402  (re-exported)
 STATUSES = ("reproduced", "approximate", "differs")
 
 
@@ -199,10 +199,9 @@ def get(target_id: str) -> Target:
 
 def current_profile() -> str:
     """Profile from ``UAVTRAJ_PROFILE`` (``quick`` or ``full``; default ``full``)."""
-    prof = os.environ.get("UAVTRAJ_PROFILE", "full").strip() or "full"
-    if prof not in PROFILES:
-        raise ScenarioError(f"must be one of {PROFILES}, got {prof!r}", "UAVTRAJ_PROFILE")
-    return prof
+    from .._env import profile
+
+    return profile()
 
 
 def cache_dir() -> Path:
