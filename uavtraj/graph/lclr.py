@@ -450,15 +450,22 @@ def _finish(res: LCLRResult, s: int, arcs: list[int], head, r, l, r0, l0, how: s
     return res
 
 
-def lclr_solve(G: nx.Graph, source: Hashable, target: Hashable, length_bound: float, *, risk: str = "risk",
-               length: str = "length", preprocess: bool = True) -> LCLRResult:
-    """:func:`lclr_path` with the solver's statistics (label counts, sizes, times)."""
+def _checked_arrays(G: nx.Graph, source: Hashable, target: Hashable, risk: str, length: str) -> tuple:
+    """:func:`_graph_arrays` of ``G`` once the end nodes are in it and every weight is usable."""
     for name, v in (("source", source), ("target", target)):
         if v not in G:
             raise ScenarioError(f"node {v!r} is not in the graph", name)
-    nodes, index, tail, head, r, l, nr, nl = _graph_arrays(G, risk, length)
+    arrays = _graph_arrays(G, risk, length)
+    r, l, nr, nl = arrays[4:]
     _check_weights(r, l, "arc", risk, length)
     _check_weights(nr, nl, "vertex", risk, length)
+    return arrays
+
+
+def lclr_solve(G: nx.Graph, source: Hashable, target: Hashable, length_bound: float, *, risk: str = "risk",
+               length: str = "length", preprocess: bool = True) -> LCLRResult:
+    """:func:`lclr_path` with the solver's statistics (label counts, sizes, times)."""
+    nodes, index, tail, head, r, l, nr, nl = _checked_arrays(G, source, target, risk, length)
     if np.any(~np.isfinite(nr)):
         raise ScenarioError("vertex risks must be finite", risk)
     length_bound = _length_bound(length_bound)
@@ -515,13 +522,8 @@ def pareto_front(G: nx.Graph, source: Hashable, target: Hashable, *, risk: str =
     list of (length, risk, path)
         In increasing length and strictly decreasing risk.
     """
-    for name, v in (("source", source), ("target", target)):
-        if v not in G:
-            raise ScenarioError(f"node {v!r} is not in the graph", name)
     length_bound = _length_bound(length_bound)
-    nodes, index, tail, head, r, l, nr, nl = _graph_arrays(G, risk, length)
-    _check_weights(r, l, "arc", risk, length)
-    _check_weights(nr, nl, "vertex", risk, length)
+    nodes, index, tail, head, r, l, nr, nl = _checked_arrays(G, source, target, risk, length)
     s, t = index[source], index[target]
     if not np.isfinite(length_bound):
         # the least-risk path's length bounds every efficient label
@@ -541,13 +543,8 @@ def brute_force_lclr(G: nx.Graph, source: Hashable, target: Hashable, length_bou
 
     The weights are checked as in :func:`lclr_path`.
     """
-    for name, v in (("source", source), ("target", target)):
-        if v not in G:
-            raise ScenarioError(f"node {v!r} is not in the graph", name)
     length_bound = _length_bound(length_bound)
-    _, _, _, _, r, l, nr, nl = _graph_arrays(G, risk, length)
-    _check_weights(r, l, "arc", risk, length)
-    _check_weights(nr, nl, "vertex", risk, length)
+    _, _, _, _, r, l, nr, nl = _checked_arrays(G, source, target, risk, length)
     best: tuple[list, float, float] | None = None
     multi = G.is_multigraph()
     for p in nx.all_simple_edge_paths(G, source, target) if multi else nx.all_simple_paths(G, source, target):
