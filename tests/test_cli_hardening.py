@@ -408,3 +408,19 @@ def test_risk_map_in_blocks_equals_one_evaluation(monkeypatch):
     X, Y = maps.grid(sc.area, 23)
     P = overall_risk(np.stack([X, Y], axis=-1), sc, altitude=sc.vehicles[0].start[2])
     np.testing.assert_array_equal(ax.collections[0].get_array().reshape(P.shape), P)
+
+
+def test_exit_status_of_the_other_planners(work, capsys):
+    """ocp two-radar: 0 for a minimiser, 1 for an unbounded detour; milp rhc: 1 when the simulated
+    time ends before the goal."""
+    root, s, out = work
+    two = ["ocp", "two-radar", "--start", "0,0", "--radar", "5,1", "--radar", "5,-1", "-n", "40", "--json"]
+    code = main([*two, "--goal", "10,0"])
+    assert code == 0 and json.loads(capsys.readouterr().out)["status"] == "optimal"
+    code = main([*two, "--goal", "5,1.01"])
+    js = json.loads(capsys.readouterr().out)
+    assert code == 1 and js["status"] == "unbounded" and not js["minimiser"]
+    code = main(["milp", "rhc", str(s), "-o", str(out / "r.json"), "--max-time", "4", "--horizon", "3",
+                 "--preset", "table-4.1", "--boundaries", "none"])
+    assert code == 1, capsys.readouterr()
+    assert json.loads((out / "r.json").read_text())["status"] == "not_reached"
