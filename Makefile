@@ -70,9 +70,13 @@ $(CHROMIUM):
 	$(SUDO) apt-get update -qq
 	DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq chromium
 
+# The tests and the quick book share one result cache (keyed by code), so that no target is
+# computed twice in one `make test`.
+TEST_CACHE := $(CURDIR)/build/test-cache
+
 test: $(VENV)/.installed-test+book+dask | $(CHROMIUM)
-	$(BIN)/python -m pytest -n $(JOBS) -m "not book"
-	$(MAKE) --no-print-directory book-quick
+	UAVTRAJ_TEST_CACHE=$(TEST_CACHE) $(BIN)/python -m pytest -n $(JOBS) -m "not book"
+	UAVTRAJ_CACHE=$(TEST_CACHE) $(MAKE) --no-print-directory book-quick
 	UAVTRAJ_CHROMIUM=$(CHROMIUM) $(BIN)/python -m pytest -m book
 
 clean:

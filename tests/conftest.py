@@ -18,9 +18,14 @@ settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "uavtraj"))
 
 @pytest.fixture(autouse=True, scope="session")
 def _isolated_cache(tmp_path_factory):
-    """Keep the reproduction cache of the test run out of the user's cache."""
+    """Keep the reproduction cache of the test run out of the user's cache.
+
+    ``UAVTRAJ_TEST_CACHE`` names the directory to use instead of a fresh temporary one:
+    ``make test`` shares it with its quick book build, so a target the tests computed is not
+    computed again for the book (entries are keyed by the code they depend on).
+    """
     old = os.environ.get("UAVTRAJ_CACHE")
-    os.environ["UAVTRAJ_CACHE"] = str(tmp_path_factory.mktemp("uavtraj-cache"))
+    os.environ["UAVTRAJ_CACHE"] = os.environ.get("UAVTRAJ_TEST_CACHE") or str(tmp_path_factory.mktemp("uavtraj-cache"))
     yield
     if old is None:
         os.environ.pop("UAVTRAJ_CACHE", None)
