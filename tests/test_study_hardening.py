@@ -36,6 +36,26 @@ main_thread_only = pytest.mark.skipif(threading.current_thread() is not threadin
                                       reason="signal handlers can only be installed from the main thread")
 
 
+def _default_signals() -> None:  # pragma: no cover - runs in the child
+    """A child whose SIGINT is the default, whatever this test process inherited: a shell starts
+    background jobs with SIGINT ignored, and a study keeps an ignored signal ignored."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
+@pytest.fixture(autouse=True)
+def _sigint_raises():
+    """In this process too: SIGINT raises KeyboardInterrupt during each test (see above)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
+
+
 def study_cmd(out: Path) -> list[str]:
     return [sys.executable, "-m", "uavtraj", "study", *STUDY, "--out", str(out)]
 
@@ -69,6 +89,7 @@ def test_an_interrupted_study_saves_what_finished_exits_130_and_resumes(tmp_path
     path = out / "records.jsonl"
     runner._method("M5")  # registers the planners here, for the second study below
     proc = subprocess.Popen(study_cmd(out), stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=ENV,
+                            preexec_fn=_default_signals,
                             start_new_session=True)
     try:
         deadline = time.monotonic() + 300  # only against a hang: the study writes its first record in seconds
@@ -101,7 +122,7 @@ def test_an_interrupted_study_saves_what_finished_exits_130_and_resumes(tmp_path
         time.sleep(0.05)
     assert live_members(proc.pid) == []
 
-    rerun = subprocess.run(study_cmd(out), capture_output=True, env=ENV, timeout=300)
+    rerun = subprocess.run(study_cmd(out), capture_output=True, env=ENV, preexec_fn=_default_signals, timeout=300)
     assert rerun.returncode == 0, rerun.stderr.decode()
     keys = [(r["method"], r["scenario"]) for r in map(json.loads, lines_of(path))]
     assert len(keys) == len(set(keys)) == TOTAL  # the saved ones kept, nothing twice
@@ -115,7 +136,8 @@ def test_long_tasks_in_flight_are_ended_not_awaited(tmp_path):
     path = out / "records.jsonl"
     cmd = [sys.executable, "-m", "uavtraj", "study", "--scenarios", "2", "--methods", "M3,M4", "--profile", "quick",
            "--workers", "2", "--out", str(out)]
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=ENV, start_new_session=True)
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=ENV, preexec_fn=_default_signals,
+                            start_new_session=True)
     try:
         deadline = time.monotonic() + 300  # only against a hang
         while len(lines_of(path)) < 2 and proc.poll() is None and time.monotonic() < deadline:
