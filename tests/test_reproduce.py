@@ -27,8 +27,9 @@ def test_unknown_target():
 @pytest.mark.parametrize("tid", ["fig-5.1", "fig-5.2", "fig-5.3"])
 def test_json_contract(tid):
     js = reproduce.run(tid, "quick").to_json()
-    assert list(js) == ["target", "title", "rows", "notes", "status"]
+    assert list(js) == ["target", "title", "rows", "notes", "status", "cause"]
     assert js["target"] == tid and js["status"] in reproduce.STATUSES and js["rows"]
+    assert js["status"] == "reproduced" and js["cause"] == ""
     json.dumps(js, allow_nan=False)  # strictly valid JSON
     for row in js["rows"]:  # every _thesis column has its twin
         for k in row:
@@ -98,9 +99,11 @@ def test_damaged_cache_entry_is_recomputed():
     assert reproduce.run("fig-5.1", "quick").status == "reproduced"
 
 
-def test_result_requires_a_note_unless_reproduced():
+def test_result_requires_a_cause_and_a_note_unless_reproduced():
+    with pytest.raises(ValueError, match="cause"):
+        Result("x", "t", [], notes=["why"], status="differs")
     with pytest.raises(ValueError, match="note"):
-        Result("x", "t", [], status="differs")
+        Result("x", "t", [], status="differs", cause="we do not know yet")
     with pytest.raises(ValueError, match="status"):
         Result("x", "t", [], status="fine")
 

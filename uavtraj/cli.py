@@ -144,6 +144,8 @@ def _cmd_study(args: argparse.Namespace) -> int:
 def _print_result(js: dict) -> None:
     print(f"{js['target']}: {js['title']}")
     print(f"status: {js['status']}")
+    if js.get("cause"):
+        print(f"cause: {js['cause']}")
     rows = js["rows"]
     if rows:
         cols: list[str] = []

@@ -3,11 +3,28 @@
 A target is a function ``f(profile) -> Result`` registered under the thesis' id.  Its
 JSON form (``uavtraj reproduce ID --json``) is the public contract::
 
-    {"target": ID, "title": ..., "rows": [...], "notes": [...], "status": ...}
+    {"target": ID, "title": ..., "rows": [...], "notes": [...], "status": ..., "cause": ...}
 
 Every row holds our value under the thesis' own column name (``J_comp``) and the printed
-value under the same name with ``_thesis`` appended (``J_comp_thesis``).  ``status`` is
-``reproduced``, ``approximate`` (with a note saying why) or ``differs`` (with the reason).
+value under the same name with ``_thesis`` appended (``J_comp_thesis``).  ``status`` says
+what kind of result it is (:data:`STATUSES`):
+
+* ``reproduced``: agrees with the printed values to their printed precision (for a
+  figure without printed numbers: redrawn from the same equations and data);
+* ``improved``: a better value of the thesis' own objective under the same constraints,
+  with a certificate (our cost is lower and a second method or optimality check holds);
+* ``erratum``: the thesis is wrong here, and a derivation verdict (named in the cause) or
+  a computed certificate shows it;
+* ``approximate``: agrees within a stated tolerance, for a stated reason (inputs the
+  thesis does not print, a qualitative claim, ...);
+* ``differs``: disagrees and we do not know why (yet); the target's book page carries an
+  investigation paragraph.
+
+Every status but ``reproduced`` carries ``cause``: one line saying why (computed numbers
+welcome); ``reproduced`` has an empty one.  A target sets both when it builds its result,
+``Result(..., status="improved", cause="...")``, or afterwards with
+:meth:`Result.set_status`; :func:`check_status` is the rule, applied when a result is
+built, returned by its target, written to JSON and read from the cache.
 
 Results are cached on disk, keyed by the target id, the profile and a fingerprint of the
 installed package's code and data, so a changed input always recomputes and an unchanged
@@ -48,6 +65,7 @@ __all__ = [
     "decimals_of",
     "PROFILES",
     "STATUSES",
+    "check_status",
     "current_profile",
     "cache_dir",
     "code_fingerprint",
@@ -55,7 +73,40 @@ __all__ = [
 ]
 
 from .._env import PROFILES  # noqa: E402  (re-exported)
-STATUSES = ("reproduced", "approximate", "differs")
+#: What kind of result a target is, best first (see the module docstring).
+STATUSES = ("reproduced", "improved", "erratum", "approximate", "differs")
+#: Longest cause accepted [characters]: one line on the status page.
+CAUSE_MAX = 320
+
+
+def check_status(status: str, cause: str, notes: Iterable[str] = ()) -> None:
+    """Raise ``ValueError`` unless ``status`` and ``cause`` form a valid pair.
+
+    ``status`` must be one of :data:`STATUSES`; ``reproduced`` has no cause (an empty
+    string); every other status has a non-empty one-line cause of at most
+    :data:`CAUSE_MAX` characters and at least one note.  The cause of ``erratum`` names
+    what shows the thesis wrong: a derivation ``verdict`` or a computed ``certificate``.
+    """
+    if status not in STATUSES:
+        raise ValueError(f"status must be one of {STATUSES}, got {status!r}")
+    if not isinstance(cause, str):
+        raise ValueError(f"cause must be a string, got {type(cause).__name__}")
+    if status == "reproduced":
+        if cause:
+            raise ValueError(f"status 'reproduced' takes no cause, got {cause!r}")
+        return
+    if not cause.strip():
+        raise ValueError(f"status {status!r} needs a one-line cause saying why")
+    if len(cause.splitlines()) > 1:
+        raise ValueError(f"the cause must be one line, got {cause!r}")
+    if len(cause) > CAUSE_MAX:
+        raise ValueError(f"the cause must be at most {CAUSE_MAX} characters (one line on the status page), "
+                         f"got {len(cause)}: {cause[:60]!r}...")
+    if status == "erratum" and not any(w in cause.lower() for w in ("verdict", "certificate")):
+        raise ValueError(f"an 'erratum' cause names the derivation verdict or the certificate that shows it, "
+                         f"got {cause!r}")
+    if not list(notes):
+        raise ValueError(f"status {status!r} needs a note saying why")
 
 
 @dataclass
@@ -76,6 +127,9 @@ class Result:
     profile : str
     elapsed : float
         Compute time [s] of the run that produced the result (0 when unknown).
+    cause : str
+        One line saying why the status is not ``reproduced`` (empty for ``reproduced``);
+        see :func:`check_status`.
     """
 
     target: str
@@ -86,21 +140,40 @@ class Result:
     data: dict[str, Any] = field(default_factory=dict)
     profile: str = "full"
     elapsed: float = 0.0
+    cause: str = ""
 
     def __post_init__(self) -> None:
-        if self.status not in STATUSES:
-            raise ValueError(f"status must be one of {STATUSES}, got {self.status!r}")
-        if self.status != "reproduced" and not self.notes:
-            raise ValueError(f"status {self.status!r} needs a note saying why")
+        if self.cause is None:
+            self.cause = ""
+        self.check()
+
+    def check(self) -> None:
+        """Raise ``ValueError`` unless status and cause are valid (:func:`check_status`)."""
+        try:
+            check_status(self.status, self.cause, self.notes)
+        except ValueError as e:
+            raise ValueError(f"{self.target}: {e}") from None
+
+    def set_status(self, status: str, cause: str | None = "") -> "Result":
+        """Set ``status`` and ``cause`` together (checked; ``cause`` empty for ``reproduced``); returns self."""
+        cause = "" if cause is None else cause
+        try:
+            check_status(status, cause, self.notes)
+        except ValueError as e:
+            raise ValueError(f"{self.target}: {e}") from None
+        self.status, self.cause = status, cause
+        return self
 
     def to_json(self) -> dict[str, Any]:
-        """The public JSON object (keys: target, title, rows, notes, status)."""
+        """The public JSON object (keys: target, title, rows, notes, status, cause)."""
+        self.check()
         return {
             "target": self.target,
             "title": self.title,
             "rows": [{k: _jsonable(v) for k, v in r.items()} for r in self.rows],
             "notes": list(self.notes),
             "status": self.status,
+            "cause": self.cause,
         }
 
     def figures(self) -> list[tuple[str, Any]]:
@@ -353,8 +426,8 @@ def _load_cached(target_id: str, profile: str) -> Result | None:
         data.update(blob.get("data_json", {}))
         r = blob["result"]
         return Result(target=r["target"], title=r["title"], rows=r["rows"], notes=r["notes"], status=r["status"],
-                      data=data, profile=profile, elapsed=blob["provenance"].get("elapsed", 0.0))
-    except Exception:  # noqa: BLE001 - a torn, damaged or foreign entry (BadZipFile, EOFError, ...) is a miss
+                      cause=r["cause"], data=data, profile=profile, elapsed=blob["provenance"].get("elapsed", 0.0))
+    except Exception:  # noqa: BLE001 - a torn, damaged, foreign or older entry (no cause, BadZipFile, ...) is a miss
         return None
 
 
@@ -417,6 +490,7 @@ def run(target_id: str, profile: str | None = None, *, cache: bool = True, force
     res.profile = prof
     if res.target != target_id:
         raise ValueError(f"target function for {target_id!r} returned a result for {res.target!r}")
+    res.check()  # a status changed after the result was built must still carry its cause
     if cache:
         _store(res)
     return res
@@ -448,15 +522,19 @@ def same_to_printed(ours: float, printed: str) -> bool:
 
 # -- book helpers ----------------------------------------------------------------------------
 def status_rows(profile: str | None = None, *, compute: bool = True) -> list[dict[str, Any]]:
-    """One row per target: id, title, status, page, elapsed; computes missing results."""
+    """One row per target: id, title, status, cause, page, notes (their number), elapsed.
+
+    Computes missing results (cached ones are read); with ``compute=False`` status and
+    cause are empty.
+    """
     out = []
     for t in targets():
         if compute:
             r = run(t.id, profile)
-            status, n_notes, elapsed = r.status, len(r.notes), r.elapsed
+            status, cause, n_notes, elapsed = r.status, r.cause, len(r.notes), r.elapsed
         else:
-            status, n_notes, elapsed = "", 0, 0.0
-        out.append({"target": t.id, "title": t.title, "status": status, "page": t.page,
+            status, cause, n_notes, elapsed = "", "", 0, 0.0
+        out.append({"target": t.id, "title": t.title, "status": status, "cause": cause, "page": t.page,
                     "notes": n_notes, "elapsed": elapsed})
     return out
 
@@ -467,26 +545,31 @@ def catalogue_rows(profile: str | None = None, *, compute: bool = True) -> list[
     Each row: ``id``, ``caption``, ``kind`` (results / illustrative / input), ``target``
     (the registered target that shows it, or ``None``), ``page``, ``anchor`` and
     ``status`` (the target's status, ``"not yet"`` for an unregistered results item,
-    ``"illustrative"`` or ``"input"`` otherwise).
+    ``"illustrative"`` or ``"input"`` otherwise) and ``cause`` (the target's cause for a
+    results item, else empty).
     """
     from ._catalogue import catalogue
 
     _load_all()
-    statuses: dict[str, str] = {}
+    statuses: dict[str, tuple[str, str]] = {}
     out = []
     for item in catalogue():
         cands = [item.id, *item.shown_by]
         tid = next((c for c in cands if c in _REGISTRY), None)
         if tid is not None and tid not in statuses:
-            statuses[tid] = run(tid, profile).status if compute else ""
+            if compute:
+                r = run(tid, profile)
+                statuses[tid] = (r.status, r.cause)
+            else:
+                statuses[tid] = ("", "")
         if item.kind == "results":
-            status = statuses[tid] if tid else "not yet"
+            status, cause = statuses[tid] if tid else ("not yet", "")
         else:
-            status = item.kind
+            status, cause = item.kind, ""
         out.append({"id": item.id, "caption": item.caption, "kind": item.kind, "target": tid,
                      "page": _REGISTRY[tid].page if tid else None,
                      "anchor": f"target-{tid.replace('.', '-')}" if tid else None,
-                     "status": status, "used_by": item.used_by})
+                     "status": status, "cause": cause, "used_by": item.used_by})
     return out
 
 
@@ -533,7 +616,8 @@ def show(target_id: str, profile: str | None = None, *, figures: bool = False, t
 
     res = run(target_id, profile)
     parts = [f"<p><b>{html.escape(res.target)}</b> &mdash; {html.escape(res.title)} &mdash; "
-             f"status: <b>{res.status}</b> (profile {res.profile})</p>"]
+             f"status: <b>{res.status}</b> (profile {res.profile})"
+             + (f"<br>cause: {html.escape(res.cause)}" if res.cause else "") + "</p>"]
     if table and res.rows:
         parts.append(_rows_html(res.rows))
     if res.notes:

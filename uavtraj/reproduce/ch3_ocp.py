@@ -7,6 +7,12 @@ reproduced to their printed precision.  ``J_dis`` is the exact exposure of *our*
 trajectory in the thesis' normalisation (twice the exposure at unit speed and
 strength); ``J_grad`` the same without the factor 2 (the printed ``J_grad`` is half the
 printed ``J_dis`` on every row).
+
+Status of the tables and of the figures drawn from them: ``improved`` when the comparison
+and straight-line columns are reproduced (the same problem) and :func:`_certify` holds -
+every row's path passes between the radars and its exact cost is below the printed one
+beyond rounding, and the PMP boundary-value problem, a second method, agrees with it -
+else ``differs``.
 """
 
 from __future__ import annotations
@@ -85,8 +91,9 @@ def _cap(g: Any) -> float:
     return _LENGTH_CAP * float(np.linalg.norm(g.goal - g.start))
 
 
-def _row(scenario: int, value: float, strengths: tuple[float, float], prof: dict[str, Any]) -> tuple[dict, dict]:
-    """Our columns for one parameter value, and the arrays the figures need."""
+def _row(scenario: int, value: float, strengths: tuple[float, float], prof: dict[str, Any]
+         ) -> tuple[dict, dict, Any]:
+    """Our columns for one parameter value, the arrays the figures need, and the direct solution."""
     g = geometry(scenario, value)
     comp = comparison_path(g.start, g.goal, g.radars[0], g.radars[1], *strengths)
     line = straight_line(g.start, g.goal, g.radars, strengths)
@@ -111,33 +118,102 @@ def _row(scenario: int, value: float, strengths: tuple[float, float], prof: dict
         "iterations": sol.iterations,
         "solve_time": sol.solve_time,
     }
+    arrays: dict[str, Any] = {"path": best.points, "comp": comp.points,
+                              "between": passing_class(best.points, g.radars) == "between"}
     if prof["indirect"] and ok:
         chk = indirect_check(best)
         row.update({"J_bvp": COST_FACTOR * chk.bvp.exposure, "l_bvp": chk.bvp.length,
                     "bvp_converged": chk.bvp.converged, "bvp_path_difference": chk.path_difference,
                     "bvp_cost_difference": chk.cost_difference, "law_residual": chk.law_residual,
                     "psi0_difference": chk.psi0_difference})
-    arrays = {"path": best.points, "comp": comp.points}
-    return row, arrays
+        arrays["bvp_miss"] = chk.bvp.miss
+    return row, arrays, best
 
 
-def _scenario(scenario: int, strengths: tuple[float, float], profile: str) -> tuple[list[dict], dict[str, Any]]:
+def _scenario(scenario: int, strengths: tuple[float, float], profile: str
+              ) -> tuple[list[dict], dict[str, Any], list[dict[str, Any]]]:
+    """Rows, figure arrays, and per row what the certificate needs (direct solution, class, BVP miss)."""
     prof = PROFILES[profile]
-    rows, data = [], {}
+    rows, data, extra = [], {}, []
     for i, v in enumerate(VALUES[scenario]):
-        row, arr = _row(scenario, v, strengths, prof)
+        row, arr, sol = _row(scenario, v, strengths, prof)
         rows.append({"value": v, **row})
         data[f"path_{i}"] = arr["path"]
         data[f"comp_{i}"] = arr["comp"]
         data[f"radars_{i}"] = geometry(scenario, v).radars
+        extra.append({"solution": sol, "between": arr["between"], "bvp_miss": arr.get("bvp_miss")})
     data["values"] = np.array(VALUES[scenario])
     data["strengths"] = np.array(strengths)
-    return rows, data
+    return rows, data, extra
+
+
+#: Largest relative difference between the direct cost and the cost of the PMP extremal (multiple
+#: shooting) accepted as agreement: the O(h^2) discretisation error of the coarsest mesh (n = 40).
+PMP_COST_TOL = 1e-2
+
+
+def _pmp_check(sol: Any, printed: float, half_unit: float) -> dict[str, Any]:
+    """The indirect certificate of one direct solution: the boundary-value problem of the heading law
+    (eq. 3.5.58, PMP) solved by multiple shooting from it - a second method - and its cost."""
+    chk = indirect_check(sol)
+    J_bvp = COST_FACTOR * chk.bvp.exposure
+    return {"converged": bool(chk.bvp.converged), "miss": float(chk.bvp.miss), "J_bvp": J_bvp,
+            "cost_difference": float(chk.cost_difference), "law_residual": float(chk.law_residual),
+            "ok": bool(chk.bvp.converged and abs(chk.cost_difference) <= PMP_COST_TOL
+                       and J_bvp < printed - half_unit)}
+
+
+def _certify(rows: list[dict], extra: list[dict], printed: list[str], *, every: bool, key: str = "J_dis"
+             ) -> dict[str, Any]:
+    """Certificate that our cost beats the printed one under the thesis' own constraints.
+
+    Every row: our path is a polyline from A to B that passes between the radars (the
+    problem's constraints) and its cost, the exact exposure of that polyline (Theorem 1), is
+    below the printed cost minus half a unit of its last digit.  Rows with a minimiser are
+    also checked by a second method, the PMP boundary-value problem (:func:`_pmp_check`):
+    all of them with ``every`` (the full profile, which has them in the rows' ``J_bvp``), else
+    the one closest to its printed value.
+    """
+    half = [0.5 * 10.0 ** -decimals_of(p) for p in printed]
+    lower = [r[key] < float(p) - h for r, p, h in zip(rows, printed, half)]
+    between = [bool(e["between"]) for e in extra]
+    margin = [100.0 * (1.0 - r[key] / float(p)) for r, p in zip(rows, printed)]
+    with_min = [i for i, r in enumerate(rows) if r["minimiser"]]
+    todo = with_min if every else [min(with_min, key=lambda k: margin[k])] if with_min else []
+    checks: dict[int, dict[str, Any]] = {}
+    for i in todo:
+        r = rows[i]
+        if "J_bvp" in r:  # computed with the row (full profile)
+            checks[i] = {"converged": bool(r["bvp_converged"]), "miss": extra[i]["bvp_miss"], "J_bvp": r["J_bvp"],
+                         "cost_difference": r["bvp_cost_difference"], "law_residual": r["law_residual"],
+                         "ok": bool(r["bvp_converged"] and abs(r["bvp_cost_difference"]) <= PMP_COST_TOL
+                                    and r["J_bvp"] < float(printed[i]) - half[i])}
+        else:
+            checks[i] = _pmp_check(extra[i]["solution"], float(printed[i]), half[i])
+    pmp_ok = bool(checks) and all(c["ok"] for c in checks.values())
+    return {"lower": lower, "between": between, "margin": margin, "checks": checks, "pmp_ok": pmp_ok,
+            "holds": all(lower) and all(between) and pmp_ok}
+
+
+def _pmp_summary(cert: dict[str, Any], n_rows: int) -> str:
+    ch = cert["checks"]
+    if not ch:
+        return "no row has a minimiser to check against the PMP"
+    worst = max(abs(c["cost_difference"]) for c in ch.values())
+    miss = max(c["miss"] for c in ch.values() if c["miss"] is not None) if any(
+        c["miss"] is not None for c in ch.values()) else float("nan")
+    return (f"PMP extremal (multiple shooting) on {len(ch)} of {n_rows} rows agrees to {worst:.0e}, "
+            f"end miss {miss:.0e} km")
+
+
+def _pct_range(values: list[float]) -> str:
+    lo, hi = f"{min(values):.1f}", f"{max(values):.1f}"
+    return f"{lo} %" if lo == hi else f"{lo}-{hi} %"
 
 
 def _table(target: str, title: str, scenario: int, profile: str) -> Result:
     param = "PQR"[scenario - 1]
-    ours, data = _scenario(scenario, (1.0, 1.0), profile)
+    ours, data, extra = _scenario(scenario, (1.0, 1.0), profile)
     rows = []
     mism = []
     for printed, o in zip(PRINTED[scenario], ours):
@@ -180,7 +256,33 @@ def _table(target: str, title: str, scenario: int, profile: str) -> Result:
     if profile == "quick":
         notes.append(f"Quick profile: n = {prof['n']} segments (full: 200, refined to 400); J_dis is then within "
                      "about 0.1 % of the continuous optimum.")
-    return Result(target, title, rows, notes=notes, status="differs", data=data)
+    cert = _certify(rows, extra, [p[2] for p in PRINTED[scenario]], every=prof["indirect"])
+    notes.append(
+        f"Certificate of the improvement: on {sum(cert['between'])} of {len(rows)} rows our path passes between the "
+        "radars from A to B (the thesis' constraints) and its exact exposure is below the printed J_dis minus half a "
+        f"unit of its last digit on {sum(cert['lower'])}; {_pmp_summary(cert, len(rows))}"
+        + ("." if cert["pmp_ok"] else " - the PMP check does NOT hold.")
+        + " Our costs are those of actual paths, so a lower one shows the printed cost is not the optimum.")
+    data["certificate"] = [{param: r[param], "between": b, "lower": lo, "margin_pct": m,
+                            **({"pmp": cert["checks"][i]} if i in cert["checks"] else {})}
+                           for i, (r, b, lo, m) in enumerate(zip(rows, cert["between"], cert["lower"],
+                                                                 cert["margin"]))]
+    no_min = [r[param] for r in rows if not r["minimiser"]]
+    if mism:
+        status, cause = "differs", (f"{len(mism)} of {n_checked} printed comparison/straight-line values are not "
+                                    "reproduced, so the geometry or the cost normalisation is not the thesis'")
+    elif cert["holds"]:
+        status, cause = "improved", (
+            f"the thesis' gradient method stopped {_pct_range(imp)} above the exact cost of our paths between the "
+            f"radars (all {n_checked} comparison/line values reproduced"
+            + (f"; no minimiser for {param} = {', '.join(f'{q:g}' for q in no_min)}: cost at our length bound"
+               if no_min else "") + f"); {_pmp_summary(cert, len(rows))}")
+    else:
+        failed = [r[param] for r, lo, b in zip(rows, cert["lower"], cert["between"]) if not (lo and b)]
+        status, cause = "differs", ("the improvement over the printed J_dis is not certified: "
+                                    + (f"rows {param} = {failed} are not lower beyond rounding or leave the class "
+                                       "between the radars" if failed else "the PMP check fails"))
+    return Result(target, title, rows, notes=notes, status=status, cause=cause, data=data)
 
 
 def _certificate_data(profile: str) -> dict[str, Any]:
@@ -309,12 +411,14 @@ def _from_table(target: str, title: str, table: str, profile: str, what: str) ->
         "J_dis", "J_dis_thesis", "J_grad_thesis", "J_comp", "J_comp_thesis", "J_line", "J_line_thesis")
     rows = [{param: r[param], **{k: r.get(k) for k in keep}} for r in t.rows]
     notes = [f"Drawn from {table} (same computation, same profile). Ours are the optimal paths between the radars; "
-             "the thesis' gradient-method paths are shorter and cost more (see the table's notes)."]
-    return Result(target, title, rows, notes=notes, status="differs", data=dict(t.data))
+             "the thesis' gradient-method paths are shorter and cost more (see the table's notes).",
+             f"Status and cause are those of {table}."]
+    return Result(target, title, rows, notes=notes, status=t.status, cause=f"as {table}: {t.cause}" if t.cause else "",
+                  data=dict(t.data))
 
 
 def _unequal(target: str, title: str, scenario: int, profile: str) -> Result:
-    rows, data = _scenario(scenario, UNEQUAL, profile)
+    rows, data, _ = _scenario(scenario, UNEQUAL, profile)
     param = "PQR"[scenario - 1]
     out = []
     for r in rows:
@@ -331,8 +435,13 @@ def _unequal(target: str, title: str, scenario: int, profile: str) -> Result:
     return Result(target, title, out, notes=notes, status="reproduced", data=data)
 
 
-def _costs_note_3_13(res: Result) -> Result:
-    """Check the thesis' reading of fig. 3.13 (3.8.3): the straight line beats the optimum for P <= 6.7."""
+def _costs_note_3_13(res: Result, profile: str) -> Result:
+    """Check the thesis' reading of fig. 3.13 (3.8.3): the straight line beats the optimum for P <= 6.7.
+
+    The straight line passes between the radars, so it is itself a candidate of the problem: where
+    our path costs less than the line, it costs less than the thesis' optimum, which by the
+    thesis' own reading costs more than the line.  Certified like the tables (:func:`_certify`).
+    """
     low = [r for r in res.rows if r["P"] <= 6.7]
     line_beats_opt = [r["P"] for r in low if r["J_line"] < r["J_opt"]]
     line_beats_comp = [r["P"] for r in low if r["J_line"] < r["J_comp"]]
@@ -341,10 +450,30 @@ def _costs_note_3_13(res: Result) -> Result:
         f"path. Ours: the optimum is below the straight line on every row (the straight line passes between the "
         f"radars, so it is itself a candidate); rows with P <= 6.7 where the line beats our optimum: "
         f"{line_beats_opt or 'none'}; where it beats the comparison path: {line_beats_comp or 'none'}.")
-    if not line_beats_opt and low:
-        res.status = "differs"
-        res.notes.append("The printed claim that the line beats the optimum is a failure of the thesis' gradient "
-                         "method, not a property of the problem.")
+    if line_beats_opt or not low:
+        return res
+    # the thesis' optimum costs more than the line on these rows: the line's cost, printed to the precision
+    # of the tables (4 decimals), is the bound our certified cost must beat
+    extra = []
+    prof = PROFILES[profile]
+    for r in low:
+        g = geometry(1, r["P"])
+        comp = comparison_path(g.start, g.goal, g.radars[0], g.radars[1], *UNEQUAL)
+        sol = solve_between(g.start, g.goal, g.radars, UNEQUAL, n=prof["n"], max_length=_cap(g), inits=[comp.points])
+        extra.append({"solution": sol, "between": passing_class(sol.points, g.radars) == "between", "bvp_miss": None})
+    cand = [{"J_dis": COST_FACTOR * e["solution"].exposure, "minimiser": r["minimiser"]} for r, e in zip(low, extra)]
+    cert = _certify(cand, extra, [f"{r['J_line']:.4f}" for r in low], every=True)
+    below = [100.0 * (1.0 - c["J_dis"] / r["J_line"]) for c, r in zip(cand, low)]
+    res.notes.append("The printed claim that the line beats the optimum is a failure of the thesis' gradient "
+                     f"method, not a property of the problem: on P <= 6.7 our path costs {_pct_range(below)} less "
+                     f"than the line; {_pmp_summary(cert, len(low))}.")
+    if cert["holds"]:
+        res.set_status("improved", "the thesis reads fig. 3.13 as the straight line beating its optimum for P <= 6.7; "
+                                   f"our path between the radars costs {_pct_range(below)} less than the line there "
+                                   f"(exact cost); {_pmp_summary(cert, len(low))}")
+    else:
+        res.set_status("differs", "our optimum is below the straight line for P <= 6.7, against the thesis' reading, "
+                                  "but the certificate of that path does not hold")
     return res
 
 
@@ -360,10 +489,15 @@ def _costs_note_3_20(res: Result, profile: str) -> Result:
     res.data["far_R"] = np.array([f[0] for f in far])
     res.data["far_J_opt"] = np.array([f[1] for f in far])
     res.data["far_J_comp"] = np.array([f[2] for f in far])
+    holds = same_to_printed(far[-1][1], "0.02") and same_to_printed(far[-1][2], "0.02")
     res.notes.append("Thesis (3.8.5): 'by further increasing R, the cost values for both optimal and comparison "
                      "trajectories approach a constant value of 0.02'. Ours at R = 30, 50, 100: optimal "
                      + ", ".join(f"{f[1]:.4f}" for f in far) + "; comparison " + ", ".join(f"{f[2]:.4f}" for f in far)
-                     + " (thesis normalisation).")
+                     + " (thesis normalisation): " + ("0.02 at its printed precision." if holds else
+                                                      "NOT 0.02 at its printed precision."))
+    if not holds:
+        res.set_status("differs", f"the costs at R = 100 ({far[-1][1]:.4f} optimal, {far[-1][2]:.4f} comparison) are "
+                                  "not the 0.02 the thesis says they approach (3.8.5)")
     return res
 
 
@@ -379,9 +513,10 @@ def _figure_target(fid: str, title: str, source: str, what: str) -> None:
             res = _unequal(fid, title, int(source), profile)
         else:
             base = run(source, profile)
-            res = Result(fid, title, base.rows, notes=list(base.notes), status=base.status, data=dict(base.data))
+            res = Result(fid, title, base.rows, notes=list(base.notes), status=base.status, cause=base.cause,
+                         data=dict(base.data))
         if fid == "fig-3.13":
-            res = _costs_note_3_13(res)
+            res = _costs_note_3_13(res, profile)
         if fid == "fig-3.20":
             res = _costs_note_3_20(res, profile)
         return res
@@ -434,10 +569,12 @@ def _single(target: str, title: str, r0: float, rf: float, theta_f: float, profi
              "closed form by the conformal map w = z^-3 (the extremals are straight lines in the w-plane, "
              "J = |w_B - w_A| / 3), and indirect shooting on the initial heading with the heading law (3.5.59) "
              "integrated by CVODES agree to the errors shown (issue target 1e-6)."] + extra
-    status = "reproduced" if r_err < 1e-6 and row["cost_error"] < 1e-6 else "differs"
-    if status != "reproduced":
+    status, cause = "reproduced", ""
+    if not (r_err < 1e-6 and row["cost_error"] < 1e-6):
         notes.append("Shooting and closed form disagree beyond 1e-6.")
-    return Result(target, title, [row], notes=notes, status=status, data=data)
+        status, cause = "differs", (f"indirect shooting and the closed form disagree beyond 1e-6 (radius "
+                                    f"{r_err:.1e}, cost {row['cost_error']:.1e} relative)")
+    return Result(target, title, [row], notes=notes, status=status, cause=cause, data=data)
 
 
 @register("fig-3.3", "Optimal trajectory past one radar (fig. 3.3)", page="ocp", figures=[plots.fig_3_3])

@@ -18,6 +18,13 @@ The thesis does not print every input of these runs.  Our choices, used througho
   this 10 km cruise);
 * 5.7: the scenario, risk model and search inputs of
   :func:`uavtraj.probabilistic.scenarios.dynamic_5_7_scenario`.
+
+Statuses are computed from the runs: Table 5.2 and figs. 5.9-5.13 are ``approximate``
+when the totals are within :data:`DISTANCE_TOL` and :data:`RISK_TOL_PP` of the printed
+ones (inputs unprinted) and ``differs`` otherwise; the curves and pictures without
+printed numbers are ``approximate`` while the thesis' claims about them hold (fig. 5.14:
+the altitude of the legs, :func:`_level_claim`; fig. 5.20: the ordering of the
+strategies), ``differs`` when a claim fails.
 """
 
 from __future__ import annotations
@@ -138,8 +145,14 @@ def fig_5_6(profile: str) -> Result:
         "(it circles the goal outside the 2 km tolerance), so the printed update cannot be what produced the "
         "thesis' paths; we place the k-th point at search angle k dpsi (r = h tan(k dpsi)).",
     ]
+    if straight_ok:
+        status, cause = "approximate", (
+            "no printed numbers: the alpha = 1 straight line is reproduced, the other paths come from our choice of "
+            "the unprinted risk model (softness, gamma) with step 8 of 5.3.2 corrected (erratum verdict 5.3.2 step 8)")
+    else:
+        status, cause = "differs", "the alpha = 1 path is not the straight line the thesis says it is"
     return Result("fig-5.6", "Paths for thresholds alpha = 0.01, 0.5, 1 (Table 5.1 threats, 2D at 10 km)", rows,
-                  notes=notes, status="approximate", data=data)
+                  notes=notes, status=status, cause=cause, data=data)
 
 
 def _sweep_result(target: str, title: str, figure: str) -> Result:
@@ -158,8 +171,16 @@ def _sweep_result(target: str, title: str, figure: str) -> Result:
         "average_risk is the length-weighted mean of the overall risk (eq. 5.2.7) at the waypoints; "
         "time_per_waypoint the median compute time of one waypoint [s] on this machine.",
     ]
-    status = "approximate" if (dec and inc and straight_ok) else "differs"
-    return Result(target, title, rows, notes=notes, status=status, data=data)
+    if dec and inc and straight_ok:
+        status, cause = "approximate", (
+            f"the thesis prints the {figure} curve only; its three claims (distance never increasing and average "
+            "risk never decreasing with alpha, the straight line at alpha = 1) hold with our choice of the "
+            "unprinted risk model")
+    else:
+        failed = [c for c, ok in (("distance never increasing", dec), ("average risk never decreasing", inc),
+                                  ("straight line at alpha = 1", straight_ok)) if not ok]
+        status, cause = "differs", f"the thesis' claims about the {figure} curve fail here: {', '.join(failed)}"
+    return Result(target, title, rows, notes=notes, status=status, cause=cause, data=data)
 
 
 @register("fig-5.7", "Distance covered vs threshold alpha", page="probabilistic", figures=[plots.fig_5_7])
@@ -203,14 +224,39 @@ def _sensitivity(profile: str) -> list[dict[str, Any]]:
     return out
 
 
+@lru_cache(maxsize=1)
+def _permutation_scan() -> list[dict[str, Any]]:
+    """Every order of the four targets, planned like Table 5.2's: is a printed row another order's?"""
+    from itertools import permutations
+
+    from ..scenario import Vehicle
+
+    base = table_5_2_scenario(1)
+    out = []
+    for perm in permutations((1, 2, 3, 4)):
+        seq = [TABLE_5_2_TARGETS[k - 1] for k in perm]
+        uav = Vehicle(start=TABLE_5_2_START, targets=tuple(seq[:-1]), goal=seq[-1], speed=200.0, name="UAV1")
+        r = plan(Scenario(base.area, base.threats, (uav,), name="table-5.2-permutation"),
+                 params=DiscParams(threshold=ALPHA_TABLE))
+        out.append({"targets": " ".join(map(str, perm)), "distance": r.distance,
+                    "average_risk": 100.0 * r.average_risk, "status": r.status})
+    return out
+
+
 def _straight_length(order: int) -> float:
     pts = [TABLE_5_2_START] + [TABLE_5_2_TARGETS[k - 1] for k in table_5_2_orders()[order - 1]]
     return float(sum(np.linalg.norm(np.subtract(b, a)) for a, b in zip(pts, pts[1:])))
 
 
+#: Tolerances of Table 5.2 and figs. 5.9-5.13 against the printed totals (the inputs are not printed):
+#: relative distance and average risk in percentage points.
+DISTANCE_TOL = 0.05
+RISK_TOL_PP = 3.0
+
+
 def _close(dist: float, risk_pct: float, order: int) -> bool:
     d_p, r_p = (float(x) for x in TABLE_5_2_PRINTED[order])
-    return abs(dist - d_p) <= 0.05 * d_p and abs(risk_pct - r_p) <= 3.0
+    return abs(dist - d_p) <= DISTANCE_TOL * d_p and abs(risk_pct - r_p) <= RISK_TOL_PP
 
 
 def _rank(v: np.ndarray) -> np.ndarray:
@@ -262,8 +308,32 @@ def table_5_2(profile: str) -> Result:
     data["start"] = np.array(TABLE_5_2_START)
     data["orders"] = np.array(table_5_2_orders())
     data["sensitivity"] = sens
+    if profile == "full":
+        scan = _permutation_scan()
+        match = {o: [p["targets"] for p in scan if _close(p["distance"], p["average_risk"], o)] for o in range(1, 6)}
+        notes.append(
+            "All 24 visit orders planned the same way; those whose totals fall within the tolerance of each printed "
+            "row: " + "; ".join(f"order {o} ({' '.join(map(str, table_5_2_orders()[o - 1]))}): "
+                                + (", ".join(m) if m else "none") for o, m in match.items())
+            + ". A printed row matched by several orders, or by one unrelated to the printed order, is no evidence "
+              "of a misprinted order.")
+        data["permutations"] = scan
+    else:
+        notes.append("The scan of all 24 visit orders against the printed rows runs in the full profile.")
+    close = [_close(r["distance"], r["average_risk"], r["order"]) for r in rows]
+    if all(close):
+        status, cause = "approximate", (
+            f"risk model and threshold not printed (ours: alpha = {ALPHA_TABLE}): every distance within "
+            f"{100 * DISTANCE_TOL:g} % and every average risk within {RISK_TOL_PP:g} points of the printed ones")
+    else:
+        worst = int(np.argmax(np.abs(rel)))
+        status, cause = "differs", (
+            f"order {worst + 1} covers {d[worst]:.0f} km against the printed {dp[worst]:.0f} "
+            f"({100 * rel[worst]:+.0f} %), {len(close) - sum(close)} of 5 orders are outside "
+            f"{100 * DISTANCE_TOL:g} % / {RISK_TOL_PP:g} points, and no variant of the unprinted inputs we tried "
+            "closes the gap (investigation on the page)")
     return Result("table-5.2", "Distance covered and average risk for five visit orders", rows, notes=notes,
-                  status="differs", data=data)
+                  status=status, cause=cause, data=data)
 
 
 def _order_figure(order: int, profile: str) -> Result:
@@ -287,8 +357,17 @@ def _order_figure(order: int, profile: str) -> Result:
     data = {"path": r.waypoints, "leg": r.leg, "targets": np.array(TABLE_5_2_TARGETS),
             "order": np.array(seq), "start": np.array(TABLE_5_2_START)}
     data.update(_risk_grid(table_5_1_scenario(), 10.0, _n(profile)))
-    return Result(tid, f"Minimum risk path for order {order}", rows, notes=notes,
-                  status="approximate" if ok else "differs", data=data)
+    rel = 100.0 * (r.distance / float(d_p) - 1.0)
+    nums = (f"total {r.distance:.0f} km vs printed {d_p} ({rel:+.0f} %), average risk "
+            f"{100.0 * r.average_risk:.1f} vs {r_p} %")
+    if ok:
+        status, cause = "approximate", (f"risk model and threshold not printed: {nums}, within "
+                                        f"{100 * DISTANCE_TOL:g} % / {RISK_TOL_PP:g} points")
+    else:
+        status, cause = "differs", (f"{nums}: outside {100 * DISTANCE_TOL:g} % / {RISK_TOL_PP:g} points, "
+                                    "unexplained like Table 5.2 (investigation there)")
+    return Result(tid, f"Minimum risk path for order {order}", rows, notes=notes, status=status, cause=cause,
+                  data=data)
 
 
 def _register_orders() -> None:
@@ -308,13 +387,43 @@ _register_orders()
 
 
 # -- figs. 5.14, 5.15: order 5 in 3D ------------------------------------------------------------------
-@lru_cache(maxsize=2)
-def _three_d(height_cost: bool) -> PlanResult:
+@lru_cache(maxsize=8)
+def _three_d(height_cost: bool, alpha: float = ALPHA_TABLE, gamma: float | None = None) -> PlanResult:
+    from dataclasses import replace
+
     model = HEIGHT_MODEL if height_cost else DEFAULT_MODEL
-    return plan(table_5_2_scenario(5, zmax=ZMAX_3D), params=DiscParams.disc(8, threshold=ALPHA_TABLE), model=model)
+    if gamma is not None:
+        model = replace(model, gamma=gamma)
+    return plan(table_5_2_scenario(5, zmax=ZMAX_3D), params=DiscParams.disc(8, threshold=alpha), model=model)
 
 
-def _three_d_result(target: str, title: str, height_cost: bool) -> Result:
+#: Tolerance of "close to the horizontal plane" in the thesis' reading of fig. 5.14 [km].
+LEVEL_TOL = 2.0
+#: Other unprinted inputs tried for fig. 5.14: (threshold alpha, lower coverage angle gamma [rad]) per profile.
+VARIANTS_3D = {"quick": ((0.1, None), (ALPHA_TABLE, 0.1)),
+               "full": ((0.1, None), (0.5, None), (ALPHA_TABLE, 0.1), (ALPHA_TABLE, 0.3), (0.1, 0.1))}
+
+
+def _leg_altitudes(r: PlanResult) -> list[tuple[float, float]]:
+    """(median, maximum) altitude of each leg [km]."""
+    z, leg = r.waypoints[1:, 2], r.leg[1:]
+    return [(float(np.median(z[leg == k])), float(z[leg == k].max())) for k in range(int(leg.max()) + 1)]
+
+
+def _level_claim(r: PlanResult, cruise: float) -> bool:
+    """The thesis on fig. 5.14: near the horizontal plane on the approach to the third target, higher on the
+    others.  Read with either meaning of "the third target" (target 3, leg 1 of order 5; or the third one
+    visited, leg 3): that leg's median altitude within LEVEL_TOL of the cruise altitude, every other leg
+    climbing above cruise + LEVEL_TOL."""
+    alt = _leg_altitudes(r)
+    for k in (0, 2):
+        if k < len(alt) and abs(alt[k][0] - cruise) <= LEVEL_TOL and all(
+                m > cruise + LEVEL_TOL for j, (_, m) in enumerate(alt) if j != k):
+            return True
+    return False
+
+
+def _three_d_result(target: str, title: str, height_cost: bool, profile: str) -> Result:
     r = _three_d(height_cost)
     flat = _orders()[5]
     sc = table_5_2_scenario(5, zmax=ZMAX_3D)
@@ -352,20 +461,45 @@ def _three_d_result(target: str, title: str, height_cost: bool) -> Result:
                      f"risk fall with height all the way up), to {r.waypoints[:, 2].max():.0f} km. The thesis "
                      "reports that the UAV stayed near the horizontal plane on its approach to the third target "
                      "and climbed on the others; here it climbs on all four legs.")
-    status = "approximate"
+    cruise = float(sc.vehicles[0].start[2])
+    alt = _leg_altitudes(r)
+    med = ", ".join(f"{m:.0f}" for m, _ in alt)
+    if height_cost:
+        status, cause = "approximate", (
+            f"the height cost and the 3D search inputs are not printed: with ours the path keeps a median altitude "
+            f"of {med} km on the four legs and {r.distance:.0f} km length (2D: {flat.distance:.0f} km); the thesis "
+            "shows the picture only")
+    else:
+        others = {(a, g): _three_d(False, a, g) for a, g in VARIANTS_3D[profile]}
+        notes.append("Other choices of the unprinted inputs (median altitude of legs 1-4 [km]; whether the thesis' "
+                     "reading holds): " + "; ".join(
+                         f"alpha = {a:g}" + (f", gamma = {g:g} rad" if g is not None else "") + ": "
+                         + ", ".join(f"{m:.0f}" for m, _ in _leg_altitudes(o))
+                         + f" ({'holds' if _level_claim(o, cruise) else 'fails'})" for (a, g), o in others.items())
+                     + ".")
+        if _level_claim(r, cruise):
+            status, cause = "approximate", (
+                "the 3D search inputs are not printed: as the thesis says, the approach to the third target stays "
+                f"within {LEVEL_TOL:g} km of the {cruise:g} km plane and the other legs climb (median altitudes "
+                f"{med} km)")
+        else:
+            status, cause = "differs", (
+                f"the thesis' UAV stays near its {cruise:g} km plane on the approach to the third target and climbs "
+                f"on the others; ours climbs on all four legs (median altitudes {med} km), for reasons not yet known "
+                "(investigation on the page)")
     data = {"path": r.waypoints, "leg": r.leg, "targets": np.array(TABLE_5_2_TARGETS), "start": np.array(TABLE_5_2_START),
             "threats": np.array([(*th.position[:2], th.range) for th in sc.threats]), "path_2d": flat.waypoints}
-    return Result(target, title, rows, notes=notes, status=status, data=data)
+    return Result(target, title, rows, notes=notes, status=status, cause=cause, data=data)
 
 
 @register("fig-5.14", "Order 5 in 3D without a height cost", page="probabilistic", figures=[plots.fig_5_14])
 def fig_5_14(profile: str) -> Result:
-    return _three_d_result("fig-5.14", "Order 5 in 3D without a height cost", False)
+    return _three_d_result("fig-5.14", "Order 5 in 3D without a height cost", False, profile)
 
 
 @register("fig-5.15", "Order 5 in 3D with a height cost", page="probabilistic", figures=[plots.fig_5_15])
 def fig_5_15(profile: str) -> Result:
-    return _three_d_result("fig-5.15", "Order 5 in 3D with a height cost", True)
+    return _three_d_result("fig-5.15", "Order 5 in 3D with a height cost", True, profile)
 
 
 # -- 5.7: time-varying threats, PA vs HCCM vs HCIM ----------------------------------------------------
@@ -443,8 +577,18 @@ def fig_5_20(profile: str) -> Result:
         data[f"risk_{s}"] = runs[s].risk
         data[f"v_{s}"] = runs[s].speeds
     data["robustness"] = rob
+    if order_ok:
+        status, cause = "approximate", (
+            "start, targets, SAMs, speeds and risk softness are not printed and were chosen: the thesis' ordering "
+            f"PA <= HCCM <= HCIM of the average exposure holds in our run and in {n_ok} of {len(rob)} perturbed "
+            "runs; PA's speed changes and the 158 min flight are not reproduced")
+    else:
+        status, cause = "differs", (
+            f"the thesis' ordering PA <= HCCM <= HCIM of the average exposure fails in our run (PA "
+            f"{runs['PA'].average_risk:.4f}, HCCM {runs['HCCM'].average_risk:.4f}, HCIM "
+            f"{runs['HCIM'].average_risk:.4f}; it holds in {n_ok} of {len(rob)} perturbed runs)")
     return Result("fig-5.20", "Threat exposure along the trajectory of PA, HCCM and HCIM", rows, notes=notes,
-                  status="differs" if not order_ok else "approximate", data=data)
+                  status=status, cause=cause, data=data)
 
 
 def _snapshot(minute: int, profile: str) -> Result:
@@ -470,7 +614,9 @@ def _snapshot(minute: int, profile: str) -> Result:
              f"{minute} min; the thesis prints only the picture. Inputs as for fig-5.20 (chosen, see there)."]
     n = SNAPSHOT_MINUTES_5_7.index(minute) + 21
     return Result(f"fig-5.{n}", f"PA, HCCM and HCIM trajectories at {minute} min", rows, notes=notes,
-                  status="approximate", data=data)
+                  status="approximate", data=data,
+                  cause=(f"the thesis prints the picture only: our positions at {minute} min, with the inputs chosen "
+                         "for fig-5.20 (start, targets, SAMs, speeds not printed)"))
 
 
 def _register_snapshots() -> None:

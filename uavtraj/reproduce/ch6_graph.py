@@ -249,6 +249,8 @@ def fig_6_9(profile: str) -> Result:
              "3D path climbs to the top layer and the cost is length-limited (PathGen3D is not printed)."]
     return Result("fig-6.9", "A selected Voronoi path and the tuned path after local optimisation", rows,
                   status="approximate", notes=notes,
+                  cause=("the thesis prints the picture only, and neither its scenario, its cost normalisation, "
+                         "LocMinPer2 nor PathGen3D: the same construction on scenario 23 of our 6.6.1 generator"),
                   data={"graph_waypoints": raw, "tuned": plan.waypoints, "path3d": p3.waypoints,
                         "sites": ta.positions[:, :2], "ranges": ta.ranges, **_bounded_data(G),
                         "printed_dp_wrong": int(wrong.sum()), "dp_vs_dijkstra": float(np.max(np.abs(dj - dp)))})

@@ -81,6 +81,9 @@ def _median(data: dict[str, Any], q: str, m: str) -> float:
 
 # -- table 6.2 --------------------------------------------------------------------------------
 TABLE_6_2 = {"M1": 100, "M2": 100, "M3": 100, "M4": 99, "M5": 98}
+#: Largest difference of a success count out of 100 accepted as the scatter between two draws of the
+#: scenarios (about two standard deviations of the difference of two binomial counts at 98 %).
+SUCCESS_TOL = 3
 
 
 @register("table-6.2", "Success rate of the five methods", page="study", heavy=True,
@@ -96,17 +99,36 @@ def table_6_2(profile: str) -> Result:
             row["success_thesis"] = TABLE_6_2[m] if n == 100 else None
         rows.append(row)
     notes = _missing_note(data)
+    missing = [m for m in THESIS_METHODS if m not in set(data["methods"].tolist())]
     if n != 100:
         notes.append(f"Quick profile: {n} scenarios; the thesis counts successes out of 100.")
     diffs = [r for r in rows if r.get("success_thesis") is not None and r["success"] != r["success_thesis"]]
-    status = "reproduced" if not diffs and not notes else "differs" if diffs else "approximate"
+    far = [r for r in diffs if abs(r["success"] - r["success_thesis"]) > SUCCESS_TOL]
     if diffs:
         notes.append("Success counts differ for " + ", ".join(f"{r['method']} ({r['success']} vs {r['success_thesis']})"
                                                                for r in diffs) +
                      ". Our scenarios are drawn by our seeded 6.6.1 generator, not the thesis' (which is not "
                      "printed); M5 fails exactly when the 0.08-risk cells wall the goal off (tested against a "
                      "flood fill), which some draws do.")
-    return Result("table-6.2", "Success rate of the five methods", rows, notes, status, data=data)
+    counts = ", ".join(f"{r['method']} {r['success']}" for r in rows if r["method"] in THESIS_METHODS)
+    if missing:
+        status, cause = "differs", f"not every method is in the study yet (missing: {', '.join(missing)})"
+    elif n != 100:
+        status, cause = "approximate", (f"quick profile: successes out of {n} scenarios ({counts}), not compared with "
+                                        "the printed counts out of 100")
+    elif not diffs:
+        status, cause = "reproduced", ""
+    elif not far:
+        status, cause = "approximate", (
+            "the thesis' 100 scenarios are not printed, ours are drawn by our seeded 6.6.1 generator: every count "
+            f"within {SUCCESS_TOL} of the printed one ("
+            + ", ".join(f"{r['method']} {r['success']} vs {r['success_thesis']}" for r in diffs) + ")")
+    else:
+        status, cause = "differs", (
+            "success counts beyond the scatter of another draw of 100 scenarios: "
+            + ", ".join(f"{r['method']} {r['success']} vs {r['success_thesis']}" for r in far)
+            + f" (tolerance {SUCCESS_TOL})")
+    return Result("table-6.2", "Success rate of the five methods", rows, notes, status, data=data, cause=cause)
 
 
 # -- table 6.1 --------------------------------------------------------------------------------
@@ -177,9 +199,24 @@ def table_6_1(profile: str) -> Result:
         "The thesis' table is a qualitative ranking. Four of its rows can be measured from the runs and are "
         "ranked from our measurements (most positive first); Kendall's tau compares each with the printed order "
         "(1: same order, -1: reversed). Threat modelling, simplicity and flexibility are properties of the "
-        "methods, not of runs: the printed order is kept and discussed in the book."]
+        "methods, not of runs: the printed order is kept and discussed in the book.",
+        "Status: 'approximate' while the measured rankings agree with the printed ones at least as often as they "
+        "disagree (mean Kendall's tau >= 0), 'differs' otherwise."]
+    taus = {r["parameter"]: r["kendall_tau"] for r in rows if r["kendall_tau"] is not None}
+    finite = [t for t in taus.values() if np.isfinite(t)]
+    tau_txt = ", ".join(f"{p.lower()} {t:+.1f}" for p, t in taus.items())
+    missing = [m for m in THESIS_METHODS if m not in present]
+    if missing:
+        status, cause = "differs", f"not every method is in the study yet (missing: {', '.join(missing)})"
+    elif finite and float(np.mean(finite)) >= 0.0:
+        status, cause = "approximate", (
+            f"a qualitative ranking: {len(taus)} of {len(rows)} rows measured from our runs on unprinted scenarios, "
+            f"Kendall's tau against the printed order {tau_txt}; the other {len(rows) - len(taus)} kept as printed")
+    else:
+        status, cause = "differs", ("the rankings measured from our runs disagree with the printed ones more often "
+                                    f"than they agree (Kendall's tau {tau_txt})")
     return Result("table-6.1", "Summarised comparison of the five methods (ranked from the measurements)", rows,
-                  notes, "approximate", data=data)
+                  notes, status, data=data, cause=cause)
 
 
 # -- figures 6.11-6.17: the representative scenario ---------------------------------------------
@@ -195,6 +232,9 @@ def _scenario_fig(target: str, method: str | None, title: str):
         notes = [f"Scenario {rep} of our seeded generator (seed {rep}); the thesis' scenario 23 is not printed, so "
                  "only the kind of picture can be compared."]
         status = "approximate"
+        cause = ("the thesis' scenario 23 is not printed: "
+                 + (f"{NAMES[method]} on scenario {rep}" if method is not None else f"scenario {rep}")
+                 + " of our seeded 6.6.1 generator instead, so only the kind of picture compares")
         if method is not None:
             if f"path_{method}" not in data:
                 rows[0].update({"method": method, "reached": None})
@@ -206,7 +246,7 @@ def _scenario_fig(target: str, method: str | None, title: str):
                     "length": float(data[f"length_{method}"][i]), "peak_risk": float(data[f"peak_risk_{method}"][i]),
                     "average_risk": float(data[f"average_risk_{method}"][i]),
                     "flight_time": float(data[f"flight_time_{method}"][i])})
-        return Result(target, title, rows, notes, status, data=data)
+        return Result(target, title, rows, notes, status, data=data, cause=cause)
 
     return f
 
@@ -241,6 +281,24 @@ CLAIMS = {
 }
 
 
+def _evidence(target: str, data: dict[str, Any], present: list[str]) -> str:
+    """The number behind a claim of CLAIMS, for the cause."""
+    q = CLAIMS[target][0]
+    if target == "fig-6.19":
+        return f"largest peak risk of M1 {float(np.nanmax(data['peak_risk_M1'])):.2f}"
+    if target == "fig-6.20":
+        vals = {m: float(np.nanmean(np.where(data[f"success_{m}"] > 0, data[f"average_risk_{m}"], np.nan)))
+                for m in present}
+        what = "mean average risk"
+    elif target == "fig-6.22":
+        vals = {m: float(np.nanmean(data[f"{q}_{m}"])) for m in present}
+        return "mean flight time [s] " + ", ".join(f"{m} {v:.0f}" for m, v in vals.items())
+    else:
+        vals = {m: _median(data, q, m) for m in present}
+        what = "median " + q.replace("_", " ") + " [s]"
+    return what + " " + ", ".join(f"{m} {v:.3g}" for m, v in vals.items())
+
+
 def _hundred_fig(target: str):
     q, title, claim, test = CLAIMS[target]
 
@@ -256,13 +314,18 @@ def _hundred_fig(target: str):
         rows.append({"claim": claim, "holds": holds, "holds_thesis": True})
         notes = _missing_note(data)
         status = "approximate" if holds else "differs"
+        n = int(data["n"])
         if holds is None:
             notes.append("The claim cannot be checked before every method it names is in the study.")
+            cause = f"not checkable yet: the claim '{claim}' names a method not in the study"
         elif not holds:
             notes.append(f"The thesis' statement does not hold in our runs: {claim}.")
+            cause = f"the thesis' claim '{claim}' does not hold in our {n} runs ({_evidence(target, data, present)})"
         else:
             notes.append("The thesis prints these as plots without numbers; its statement about them holds in ours.")
-        return Result(target, title, rows, notes, status, data=data)
+            cause = (f"the thesis prints the plot only, on unprinted scenarios; its claim '{claim}' holds in our {n} "
+                     f"runs ({_evidence(target, data, present)})")
+        return Result(target, title, rows, notes, status, data=data, cause=cause)
 
     return f
 
