@@ -35,7 +35,7 @@ def test_reproduce_list_and_json(tmp_path, capsys):
     assert code == 0 and "fig-5.1" in out and "fig-5.3" in out
     code, out, _ = run(capsys, "reproduce", "fig-5.3", "--json", "--profile", "quick", "--out", str(tmp_path))
     js = json.loads(out)
-    assert set(js) == {"target", "title", "rows", "notes", "status"}
+    assert set(js) == {"target", "title", "rows", "notes", "status", "cause"}
     assert js["target"] == "fig-5.3" and js["status"] == "reproduced"
     assert (tmp_path / "fig-5.3.json").exists() and (tmp_path / "fig-5.3.png").exists()
     code, out, _ = run(capsys, "reproduce", "fig-5.1", "--profile", "quick")

@@ -18,7 +18,7 @@ def test_tables(tid):
     res = reproduce.run(tid, "quick")
     js = res.to_json()
     json.dumps(js, allow_nan=False)
-    assert list(js) == ["target", "title", "rows", "notes", "status"]
+    assert list(js) == ["target", "title", "rows", "notes", "status", "cause"]
     for row in js["rows"]:
         for c in ("J_grad", "J_dis", "l_star", "J_comp", "l_comp", "J_line", "l_line"):
             assert f"{c}_thesis" in row
@@ -26,7 +26,7 @@ def test_tables(tid):
             assert same_to_printed(row[c], f"{row[f'{c}_thesis']}"), (tid, row[TABLES[tid]], c)
         assert row["J_dis"] < row["J_dis_thesis"] and row["J_grad"] < row["J_grad_thesis"]
         assert row["improvement_pct"] > 0 and row["better_beyond_rounding"]
-    assert js["status"] == "differs"
+    assert js["status"] == "improved" and js["cause"]
 
 
 def test_table_3_3_rows_with_and_without_minimiser():
@@ -49,7 +49,7 @@ def test_single_radar_figures(tid):
 def test_fig_3_13_refutes_the_line_claim():
     res = reproduce.run("fig-3.13", "quick")
     assert all(r["J_opt"] < r["J_line"] for r in res.rows)
-    assert res.status == "differs"
+    assert res.status == "improved"
 
 
 def test_figures_draw():

@@ -25,7 +25,7 @@ def test_all_targets_are_registered_on_the_page():
 def test_json_contract_and_figures(tid):
     res = reproduce.run(tid, "quick")
     js = res.to_json()
-    assert list(js) == ["target", "title", "rows", "notes", "status"] and js["rows"]
+    assert list(js) == ["target", "title", "rows", "notes", "status", "cause"] and js["rows"]
     json.dumps(js, allow_nan=False)
     assert js["status"] in reproduce.STATUSES and (js["status"] == "reproduced" or js["notes"])
     for row in js["rows"]:

@@ -198,8 +198,13 @@ def ex_4_9(profile: str) -> Result:
     if quick:
         notes.insert(0, "Quick profile: one box only, with 2 s steps (N halved) instead of 1 s, so the rows only "
                         "approximate the thesis; the three-box case (figs. 4.5-4.7) is solved in the full profile.")
+    cost_rows = [r for r in rows if r.get("cost_thesis") and r.get("cost") is not None]
+    dev = max((abs(r["cost"] / r["cost_thesis"] - 1.0) for r in cost_rows), default=float("nan"))
+    cause = (f"costs within {100 * dev:.1f} % of the printed ones: the thesis prints neither the target state s_f "
+             "nor the polygon order of Example 1 (we use the goal at rest and N_C = 20)"
+             + ("; quick profile: 2 s steps" if quick else ""))
     return Result("ex-4.9", "Example 1: fixed-horizon MILP around one and three boxes (4.9, figs. 4.1-4.7)", rows,
-                  notes=notes, status="approximate", data=data)
+                  notes=notes, status="approximate", cause=cause, data=data)
 
 
 # -- Example 2 and the receding horizon -----------------------------------------------------------------
@@ -459,9 +464,10 @@ def ex_4_11(profile: str) -> Result:
         "acceptable plan flies the rest of the previous plan (7.4's safe rescue). The UAVs are flown for "
         f"{cfg.max_time:g} s (the thesis' slowest took 1,286 s) and are never stopped for lack of progress.",
     ]
-    status = "approximate"
+    status, cause = "approximate", ("every UAV arrives, the flight times are compared as behaviour: the thesis' "
+                                    "trajectories are not printed as numbers")
     if not bool(np.all(res.reached)):
-        status = "differs"
+        status, cause = "differs", f"{int(np.count_nonzero(~res.reached))} of 3 UAVs do not arrive with the printed cost"
         notes.append(
             f"Not every UAV arrives within {cfg.max_time:g} s, unlike the thesis (856-1,286 s). With the printed cost "
             "— the 1-norm "
@@ -476,6 +482,11 @@ def ex_4_11(profile: str) -> Result:
         if held:
             notes.append(_basin_note(sc, res, ends, held, rects, look, cfg.horizon * cfg.dt))
             data.update(_basin_data(ends, held))
+            deep = _deepest(ends, held)
+            status, cause = "erratum", (
+                f"the printed 1-norm cost (4.8.29) holds the UAVs in a basin {deep.depth:.1f} km deep against a "
+                f"{look:g} km look-ahead (certificate: uavtraj.milp.one_norm_basin; derivation verdict '4.11 (Example "
+                "2, fig. 4.9)')" + ("; with the cost-to-go they arrive" if bool(np.all(ctg.reached)) else ""))
         a = rows[-1]
         if not a["reached"] and a["basin_entry_time"] is not None:
             notes.append(
@@ -502,7 +513,7 @@ def ex_4_11(profile: str) -> Result:
     if quick:
         notes.insert(0, "Quick profile: 2 s steps with a 5-step horizon (the same 10 s look-ahead).")
     return Result("ex-4.11", "Example 2: receding-horizon MILP for three UAVs (4.11, figs. 4.9-4.16)", rows, notes=notes,
-                  status=status, data=data)
+                  status=status, cause=cause, data=data)
 
 
 def _dynamic_task(task: tuple) -> dict:
@@ -652,5 +663,8 @@ def ex_4_12(profile: str) -> Result:
     if quick:
         notes.insert(0, "Quick profile: 5 scenarios with 5 s steps and 0.2 s per step, three UAVs for 300 s only "
                         "(the full profile: 100 scenarios, 1 s steps, 1.5 s per step).")
+    rate = next((r["success_rate"] for r in rows if "success_rate" in r), float("nan"))
+    cause = (f"success rate {100 * rate:.0f} % against the thesis' {100 * EX12_SUCCESS_THESIS:.0f} %, on seeded random "
+             "scenarios of the 4.12 generator: the thesis' 100 scenarios are not printed")
     return Result("ex-4.12", "Dynamic boundaries: 100 random scenarios and three UAVs (4.12, figs. 4.18-4.21)", rows,
-                  notes=notes, status="approximate", data=data)
+                  notes=notes, status="approximate", cause=cause, data=data)
