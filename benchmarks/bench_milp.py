@@ -16,7 +16,9 @@ of the last UAV (thesis 27,844 s for 1,286 s).
 
     python benchmarks/bench_milp.py [--limit S] [--ex2-time S] [--skip-three | --only-three] [--skip-highs] [--skip-ex2]
 
-The machine is shared: the load average is printed with the numbers.
+Every run prints its cost, its proven lower bound and the relative gap computed from them
+(``(cost - bound) / cost``, the true gap of the certificate; an "optimal" run stopped within
+``mip_rel_gap``).  The machine is shared: the load average is printed with the numbers.
 """
 
 from __future__ import annotations
@@ -50,8 +52,8 @@ def solve_example_1(boxes: int, N: int, method: str, bigm, limit: float):
     t0 = time.perf_counter()
     if method == "disjunctive-rebuild":
         o = solve_disjunctive(pb, SolverOptions(time_limit=limit), persistent=False)
-        sol = SimpleNamespace(status=o.status, objective=o.objective, gap=o.gap, nodes=o.nodes, rounds=o.lps,
-                              message=o.message)
+        sol = SimpleNamespace(status=o.status, objective=o.objective, bound=o.bound, gap=o.gap, nodes=o.nodes,
+                              rounds=o.lps, message=o.message)
     else:
         sol = pb.solve(SolverOptions(time_limit=limit), method=method, bigm=bigm)
     return sol, time.perf_counter() - t0
@@ -82,10 +84,10 @@ def main() -> None:
             load = os.getloadavg()[0]
             sol, t = solve_example_1(boxes, N, method, bigm, args.limit)
             times[label] = (t, sol)
-            gap = "" if sol.status == "optimal" else f" (gap {sol.gap:.1%} at the limit)"
             lps = f"  LPs {sol.rounds}" if method.startswith("disjunctive") else ""
-            print(f"  {label:40s} {t:8.2f} s  {sol.status}{gap}  cost {sol.objective:.3f}  nodes {sol.nodes}{lps}"
-                  f"  (load {load:.2f})")
+            # the proven bound and the gap computed from it (the true gap, also for "optimal")
+            print(f"  {label:40s} {t:8.2f} s  {sol.status}  cost {sol.objective:.3f}  bound {sol.bound:.3f}"
+                  f"  gap {sol.gap:.2e}  nodes {sol.nodes}{lps}  (load {load:.2f})")
         ours = times["disjunctive B&B (default)"][0]
         first = times["disjunctive B&B, first version"][0]
         line = (f"  thesis / default = {THESIS[(boxes, N)] / ours:.1f}x;  first version / default = {first / ours:.1f}x")

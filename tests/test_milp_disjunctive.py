@@ -84,3 +84,127 @@ def test_asymmetric_problem_still_matches_highs():
     assert ours.objective == pytest.approx(ref.objective, rel=REL)
     assert "mirror" not in ours.message
     assert _outside(ours.states[0, 1:], R)
+
+
+# -- the certificate ---------------------------------------------------------------------
+def test_a_gap_reports_the_bound_of_the_nodes_it_closed():
+    """Example 1, three boxes, 78 steps of 2 s at mip_rel_gap = 0.02 (the case of the issue at N = 155, smaller).
+
+    Nodes closed by the gap hold the bound: it is below the optimum (the same call at a gap of
+    1e-7), and the reported gap, computed from it, covers the incumbent's excess."""
+    pb, _ = _example_1(3, 78, 2.0)
+    ref = solve_disjunctive(pb, SolverOptions(time_limit=300.0, mip_rel_gap=1e-7))
+    out = solve_disjunctive(pb, SolverOptions(time_limit=300.0, mip_rel_gap=0.02))
+    assert ref.status == out.status == "optimal"
+    assert ref.bound <= ref.objective and ref.objective - ref.bound <= 1e-7 * ref.objective
+    assert "nodes closed by the gap" in out.message and not out.message.startswith("0 ")
+    assert out.bound < out.objective                         # not the incumbent: nodes were closed by the gap
+    assert out.bound <= ref.objective * (1 + 1e-9)
+    assert out.objective - out.bound <= 0.02 * out.objective
+    assert out.gap == pytest.approx((out.objective - out.bound) / out.objective, rel=1e-12)
+    assert (out.objective - ref.objective) / out.objective <= out.gap + 1e-9
+
+
+def test_the_first_version_reports_the_bound_of_the_nodes_it_closed():
+    pb, _ = _example_1(1, 40, 2.0)
+    ref = solve_disjunctive(pb, SolverOptions(time_limit=300.0, mip_rel_gap=1e-7), persistent=False)
+    out = solve_disjunctive(pb, SolverOptions(time_limit=300.0, mip_rel_gap=0.02), persistent=False)
+    assert ref.status == out.status == "optimal"
+    assert out.bound < out.objective and out.bound <= ref.objective * (1 + 1e-9)
+    assert (out.objective - ref.objective) / out.objective <= out.gap + 1e-9
+
+
+@pytest.mark.parametrize("persistent", [True, False])
+def test_a_node_limit_reports_time_limit_with_a_true_bound(persistent):
+    pb, _ = _example_1(3, 40, 2.0)
+    ref = solve_disjunctive(pb, SolverOptions(time_limit=300.0, mip_rel_gap=1e-7))
+    out = solve_disjunctive(pb, SolverOptions(time_limit=300.0, node_limit=3), persistent=persistent)
+    assert out.status == "time_limit" and out.nodes >= 3
+    assert out.bound <= ref.objective * (1 + 1e-9)
+    if out.x is not None:
+        assert out.gap == pytest.approx((out.objective - out.bound) / out.objective, rel=1e-12)
+        assert out.objective >= ref.objective * (1 - 1e-9)
+
+
+def test_nodes_closed_by_the_gap_are_opened_again_when_the_incumbent_no_longer_covers_them():
+    """With mip_rel_gap <= 1 a better incumbent covers every node a worse one closed; above 1 it may not."""
+    from uavtraj.milp.disjunctive import _Certificate
+
+    cert = _Certificate(SolverOptions(mip_rel_gap=2.0, mip_abs_gap=0.0))
+    cert.offer(100.0, 100.0, np.zeros(1))                    # closes nodes of value >= 100 - 200
+    assert cert.prunes(-90.0) and not cert.prunes(-110.0)
+    cert.park(-90.0, "a")
+    cert.park(-30.0, "b")
+    cert.park(100.0, "c")                                    # reaches the incumbent: proves nothing, not kept
+    assert cert.bound() == -90.0
+    cert.offer(20.0, 20.0, np.ones(1))                       # now only nodes of value >= 20 - 40 are covered
+    assert cert.reopen() == ["a", "b"] and cert.bound() == 20.0
+    out = cert.outcome(False, (), 0.0, 0, 0)
+    assert out.status == "optimal" and out.bound == 20.0 and out.gap == 0.0
+    cert.park(-5.0, "d")
+    out = cert.outcome(True, [10.0], 0.0, 0, 0)              # stopped with a node of value 10 open
+    assert out.status == "time_limit" and out.bound == -5.0 and out.gap == pytest.approx(1.25)
+    # a relative gap <= 1: the threshold incumbent - tolerance never rises, nothing is opened again
+    cert = _Certificate(SolverOptions(mip_rel_gap=0.1, mip_abs_gap=0.0))
+    cert.offer(100.0, 100.0, np.zeros(1))
+    cert.park(91.0, "a")
+    cert.offer(95.0, 95.0, np.zeros(1))
+    assert cert.reopen() == [] and cert.bound() == 91.0
+
+
+# -- the mirror symmetry -------------------------------------------------------------------
+@pytest.mark.parametrize("shift", [1e-5, 1e-3])
+def test_mirror_is_not_found_across_a_tiny_asymmetry(shift):
+    """A box moved by 10 um or 1 mm off the axis is not symmetric (random projections rounded to
+    8 decimals, with a tolerance of 1e-7 x 28 km, took the millimetre for a symmetry)."""
+    assert mirror(_example_1(3, 20, 2.0, shift_y=shift)[0]) is None
+
+
+def test_mirror_checks_every_number_of_the_model():
+    pb, _ = _example_1(3, 20, 2.0)
+    lay = pb.layout
+    assert mirror(pb) == (1, 14000.0)
+    # a column bound of one y coordinate, within the reachable set
+    pb.base.ub[lay.s[0, 7, 1]] -= 1e-6
+    assert mirror(pb) is None
+    pb.base.ub[lay.s[0, 7, 1]] += 1e-6
+    assert mirror(pb) == (1, 14000.0)
+    # the same change on an x coordinate maps onto itself: still a symmetry of the y reflection
+    pb.base.ub[lay.s[0, 7, 0]] -= 1.0
+    assert mirror(pb) == (1, 14000.0)
+    # one wall of one group of the disjunction
+    d = pb.disjunctions[0]
+    rhs = np.array(d.rhs)
+    d.rhs = rhs.copy()
+    d.rhs[5, 2] += 1e-6
+    assert mirror(pb) is None
+    d.rhs = rhs
+    assert mirror(pb) == (1, 14000.0)
+    # a soft disjunction is not handled: no symmetry is claimed
+    pb.add(C.boxes(pb.layout, np.array([[40000.0, 41000.0, 13000.0, 15000.0]]), soft="radius", weight=1.0))
+    assert mirror(pb) is None
+
+
+# -- HiGHS through its public API -----------------------------------------------------------
+def test_highs_instances_print_nothing_and_use_the_public_api():
+    """A fresh process that solves a MILP and a node LP writes nothing to its standard output."""
+    import subprocess
+    import sys
+
+    code = ("import numpy as np\n"
+            "from uavtraj.milp import TrajectoryProblem\n"
+            "from uavtraj.milp.constraints import boxes\n"
+            "pb = TrajectoryProblem(np.array([[0.0, 0.0, 100.0, 0.0]]), np.array([[3000.0, 0.0, 0.0, 0.0]]), "
+            "N=20, dt=1.0, v_max=300.0, a_max=10.0)\n"
+            "pb.add(boxes(pb.layout, np.array([[1000.0, 2000.0, -500.0, 500.0]])))\n"
+            "a, b = pb.solve(method='highs'), pb.solve(method='disjunctive')\n"
+            "assert a.status == b.status == 'optimal'\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == ""
+    import uavtraj.milp._highs as hm
+    import uavtraj.milp.disjunctive as dm
+
+    for mod in (hm, dm):
+        src = open(mod.__file__, encoding="utf-8").read()
+        assert "_core" not in src and "_Highs" not in src

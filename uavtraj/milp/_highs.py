@@ -2,13 +2,17 @@
 
 The model is passed in a single call (``Highs.passModel`` with column-wise CSC arrays and
 an integrality vector), solved single-threaded with a time limit and a relative MIP gap,
-with all solver output switched off.  A warm start is a (partial) assignment of the
+with all solver output switched off.  Only the public API of ``highspy`` is used (the
+``Highs`` class and the enums and constants of the package); the versions checked are
+pinned in ``pyproject.toml``.  A warm start is a (partial) assignment of the
 integer columns given to ``Highs.setSolution``: HiGHS fixes them, completes the
 continuous part with an LP and, when that is feasible, starts branch and bound from it.
 
 Solver trouble never escapes as an exception: a time limit, infeasibility or an internal
 error is a :class:`SolveOutcome` with a status (``"optimal"``, ``"time_limit"``,
-``"infeasible"``, ``"error"``) and, when HiGHS found one, the best incumbent.
+``"infeasible"``, ``"error"``) and, when HiGHS found one, the best incumbent.  The bound
+of an outcome is what HiGHS proved (its MIP dual bound; an LP's optimal value; ``-inf``
+when nothing was proved) and the gap is computed from it.
 
 Examples
 --------
@@ -17,8 +21,8 @@ Examples
 >>> m = SparseMilp(c=np.array([-1.0, -1.0]), lb=np.zeros(2), ub=np.full(2, np.inf), A=A,
 ...                rl=np.full(2, -np.inf), ru=np.array([4.0, 6.0]), integer=np.array([True, True]))
 >>> out = solve(m)
->>> out.status, round(out.objective, 6)
-('optimal', -2.0)
+>>> out.status, round(out.objective, 6), bool(out.bound <= out.objective)
+('optimal', -2.0, True)
 """
 
 from __future__ import annotations
@@ -146,9 +150,13 @@ class SolveOutcome:
     objective : float
         Objective at ``x`` (nan without a solution).
     bound : float
-        Best dual bound (the optimum is at least this).
+        Proven lower bound of the optimum, in the units of the objective: HiGHS' MIP dual
+        bound, the optimal value of an LP, ``-inf`` when nothing was proved (an LP
+        stopped early, an error, a model HiGHS found unbounded or infeasible), ``inf``
+        for a model proved infeasible.
     gap : float
-        Relative gap reported by HiGHS.
+        ``(objective - bound) / max(|objective|, 1e-9)``, at least 0 (nan without a
+        solution).
     time : float
         Wall-clock time of ``run`` [s].
     nodes : int
@@ -172,15 +180,39 @@ class SolveOutcome:
         return self.x is not None
 
 
+_QUIET = None
+
+
 def _new_highs():
-    """A HiGHS instance without the Python callback layer (it prints a banner on creation)."""
-    try:
-        from highspy._core import _Highs
-    except ImportError:  # pragma: no cover - other highspy layouts
+    """A HiGHS instance with its output switched off, from the public ``highspy.Highs`` class.
+
+    ``Highs.__init__`` registers the Python callback layer through ``enableCallbacks``,
+    which makes HiGHS print its banner on standard output (file descriptor 1, so a JSON
+    document written there would be corrupted) before any option can be set.  The
+    planners use no callback, so the subclass makes ``enableCallbacks`` a no-op; the
+    instance is otherwise the public class, and ``output_flag`` is switched off at once.
+    """
+    global _QUIET
+    if _QUIET is None:
         import highspy
 
-        return highspy.Highs()
-    return _Highs()
+        class _QuietHighs(highspy.Highs):
+            def enableCallbacks(self) -> None:       # no callback layer: no banner, no callback overhead
+                return None
+
+        _QUIET = _QuietHighs
+    h = _QUIET()
+    h.setOptionValue("output_flag", False)
+    return h
+
+
+def _gap(objective: float, bound: float) -> float:
+    """Relative gap ``(objective - bound) / max(|objective|, 1e-9)`` (>= 0; nan without an objective)."""
+    if not np.isfinite(objective):
+        return float("nan")
+    if np.isnan(bound):
+        return float("inf")
+    return float(max(objective - bound, 0.0) / max(abs(objective), 1e-9))
 
 
 def solve(model: SparseMilp, options: SolverOptions = SolverOptions(), *,
@@ -205,7 +237,6 @@ def solve(model: SparseMilp, options: SolverOptions = SolverOptions(), *,
     t0 = time.perf_counter()
     try:
         h = _new_highs()
-        h.setOptionValue("output_flag", False)
         h.setOptionValue("threads", int(options.threads))
         h.setOptionValue("time_limit", float(options.time_limit))
         h.setOptionValue("mip_rel_gap", float(options.mip_rel_gap))
@@ -238,7 +269,7 @@ def solve(model: SparseMilp, options: SolverOptions = SolverOptions(), *,
         ms = h.getModelStatus()
         info = h.getInfo()
         K = highspy.HighsModelStatus
-        has_sol = int(info.primal_solution_status) == 2  # kSolutionStatusFeasible
+        has_sol = int(info.primal_solution_status) == int(highspy.kSolutionStatusFeasible)
         x = np.array(h.getSolution().col_value, dtype=float) if has_sol else None
         if ms == K.kOptimal:
             status = "optimal"
@@ -249,8 +280,16 @@ def solve(model: SparseMilp, options: SolverOptions = SolverOptions(), *,
         else:
             status = "error" if x is None else "time_limit"
         obj = float(info.objective_function_value) if x is not None else float("nan")
-        bound = float(info.mip_dual_bound) if model.n_integer else obj
-        gap = float(info.mip_gap) if model.n_integer else 0.0
+        if status == "error":
+            bound = float("-inf")
+        elif status == "infeasible":            # "unbounded or infeasible" proves no bound
+            bound = float("inf") if ms == K.kInfeasible else float("-inf")
+        elif model.n_integer:
+            bound = float(info.mip_dual_bound)
+            bound = bound if np.isfinite(bound) or bound == np.inf else float("-inf")
+        else:                                   # an LP proves its value only when solved
+            bound = obj if status == "optimal" else float("-inf")
+        gap = _gap(obj, bound)
         nodes = int(info.mip_node_count) if model.n_integer else 0
         return SolveOutcome(status, x=x, objective=obj, bound=bound, gap=gap, time=elapsed, nodes=max(nodes, 0),
                             message=h.modelStatusToString(ms))

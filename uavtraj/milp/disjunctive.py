@@ -10,13 +10,27 @@ every group that is not forced is feasible for the MILP and its LP value is its 
 the search proves optimality exactly as a MILP solver does (best-first, pruning by bound,
 stopping at the relative gap ``mip_rel_gap``):
 
-1. solve the node LP; prune if infeasible or if its value is within the gap of the
-   incumbent;
-2. find the group most violated by the LP solution; none: new incumbent;
-3. else push one child per alternative of that group that the state bounds allow.
+1. solve the node LP; close the node if infeasible;
+2. find the group most violated by the LP solution; none: a feasible plan (a new
+   incumbent when cheaper);
+3. else close the node if its value is within the gap of the incumbent, or push one child
+   per alternative of that group that the state bounds allow.
+
+**The certificate claims only what was proved.**  A node closed by the gap (its value is
+below the incumbent but within ``max(mip_rel_gap |incumbent|, mip_abs_gap)`` of it) may
+still hold a cheaper plan, so it is kept with its value: the reported ``bound`` is the
+least value among the incumbent, the open nodes and the nodes closed by the gap, and the
+gap is computed from it.  When the search ends, the closed nodes that the final
+incumbent no longer covers are opened again (with ``mip_rel_gap <= 1`` there are none:
+``incumbent - max(mip_rel_gap |incumbent|, mip_abs_gap)`` never rises as the incumbent
+improves), so ``"optimal"`` means
+``incumbent - bound <= max(mip_rel_gap |incumbent|, mip_abs_gap)`` with ``bound`` a proven
+lower bound; a time or node limit reports ``"time_limit"`` with the bound of the nodes
+left.
 
 Integer columns of the base model itself (the waypoint visits of 4.7) stay integer, so
-the nodes are then small MILPs.
+the nodes are then small MILPs.  They are solved to a zero gap and the node's value used
+as a bound is HiGHS' dual bound of the node problem, never its incumbent.
 
 The first node of a warm start (the shifted previous plan) forces, for every group the
 guess violates, the alternative the guess is closest to, which usually gives the
@@ -34,8 +48,9 @@ MILP on the plain big-M model), measured on Example 1 (``benchmarks/bench_milp.p
 * node bound propagation along the path (:class:`_Propagator`): a forced wall bounds the
   positions at every step, so alternatives that cannot hold are not branched on and a
   group left with one alternative is forced;
-* mirror symmetry (:func:`mirror`): if reflecting about an axis maps the problem onto
-  itself, one coordinate at one step is bounded to its side of the axis;
+* mirror symmetry (:func:`mirror`): if reflecting about an axis maps every row, column
+  bound, cost coefficient and disjunction of the model onto the model (checked on the
+  model's data), one coordinate at one step is bounded to its side of the axis;
 * children solved as soon as their parent is branched and queued by their own values
   (best-first).
 
@@ -53,6 +68,8 @@ Examples
 >>> a, b = pb.solve(method="disjunctive"), pb.solve(method="highs")
 >>> a.status, bool(abs(a.objective - b.objective) <= 1e-4 * abs(b.objective))
 ('optimal', True)
+>>> bool(a.bound <= a.objective and a.objective - a.bound <= 1e-4 * a.objective)
+True
 """
 
 from __future__ import annotations
@@ -71,7 +88,28 @@ __all__ = ["solve_disjunctive", "DisjunctiveOutcome", "mirror"]
 
 @dataclass
 class DisjunctiveOutcome:
-    """Result of :func:`solve_disjunctive` (the fields of :class:`~uavtraj.milp._highs.SolveOutcome`)."""
+    """Result of :func:`solve_disjunctive` (the fields of :class:`~uavtraj.milp._highs.SolveOutcome`).
+
+    Attributes
+    ----------
+    status : str
+        ``"optimal"`` (``objective - bound <= max(mip_rel_gap |objective|, mip_abs_gap)``,
+        proved), ``"time_limit"`` (a time or node limit stopped the search), ``"infeasible"``.
+    x : ndarray or None
+        Base-column values of the incumbent.
+    objective : float
+        Cost of the incumbent (nan without one), in the units of the model's cost.
+    bound : float
+        Proven lower bound of the optimal cost: the least value among the incumbent, the
+        open nodes and the nodes closed by the gap (``inf`` when infeasible).
+    gap : float
+        ``(objective - bound) / max(|objective|, 1e-9)`` (nan without an incumbent).
+    time : float
+        Wall-clock time [s].
+    nodes, lps : int
+        Nodes and node problems solved.
+    message : str
+    """
 
     status: str
     x: np.ndarray | None
@@ -84,24 +122,90 @@ class DisjunctiveOutcome:
     message: str = ""
 
 
-class _Node:
-    __slots__ = ("bound", "forced", "depth")
+class _Certificate:
+    """The incumbent of a search and what has been proved about the optimum.
 
-    def __init__(self, bound: float, forced: tuple, depth: int) -> None:
-        self.bound, self.forced, self.depth = bound, forced, depth
+    ``park`` keeps a node closed by the gap with its value (a lower bound of every plan
+    in its subtree); ``reopen`` hands back, once the search is over, the kept nodes that
+    the final incumbent no longer covers (only a relative gap above 1 leaves any: the
+    threshold ``incumbent - tolerance`` is non-decreasing in the incumbent otherwise);
+    ``closed`` is the least bound of nodes closed with a plan whose own bound is below that
+    plan's cost (integer node problems, by HiGHS' tolerances).  ``bound(open)`` is then a
+    proven lower bound of the optimum.
+    """
+
+    def __init__(self, options: SolverOptions) -> None:
+        self.rel, self.abs = float(options.mip_rel_gap), float(options.mip_abs_gap)
+        self.incumbent, self.x = np.inf, None
+        self.closed = np.inf
+        self.parked: list[tuple] = []
+        self.n_parked = 0
+        self._count = 0
+
+    def tolerance(self) -> float:
+        """Allowed excess of the incumbent over the optimum, in the units of the cost."""
+        return max(self.rel * abs(self.incumbent), self.abs)
+
+    def prunes(self, bound: float) -> bool:
+        """Whether a node of value ``bound`` cannot hold a plan better than the incumbent by more than the gap."""
+        return bool(np.isfinite(self.incumbent) and bound >= self.incumbent - self.tolerance())
+
+    def park(self, bound: float, entry) -> None:
+        """Keep a node closed by the gap (a no-op when its value reaches the incumbent)."""
+        if bound < self.incumbent:
+            heapq.heappush(self.parked, (bound, self._count, entry))
+            self._count += 1
+            self.n_parked += 1
+
+    def offer(self, cost: float, bound: float, x: np.ndarray) -> None:
+        """A node whose solution is a plan of ``cost``; its own proven value is ``bound`` (<= cost)."""
+        if cost < self.incumbent:
+            self.incumbent, self.x = float(cost), x
+        self.closed = min(self.closed, float(bound))
+
+    def reopen(self) -> list:
+        """The kept nodes whose value is no longer within the gap of the incumbent (removed from the pool)."""
+        out = []
+        while self.parked and not self.prunes(self.parked[0][0]):
+            out.append(heapq.heappop(self.parked)[2])
+        return out
+
+    def bound(self, open_bounds=()) -> float:
+        """Least value among the incumbent, the kept nodes, ``closed`` and ``open_bounds``."""
+        vals = [self.incumbent, self.closed] + list(open_bounds)
+        if self.parked:
+            vals.append(self.parked[0][0])
+        return float(min(vals))
+
+    def outcome(self, stopped: bool, open_bounds, elapsed: float, nodes: int, lps: int,
+                message: str = "") -> DisjunctiveOutcome:
+        """The outcome: ``stopped`` when a time or node limit ended the search with ``open_bounds`` left."""
+        if self.x is None:
+            if not stopped:
+                return DisjunctiveOutcome("infeasible", None, np.nan, np.inf, np.nan, elapsed, nodes, lps, message)
+            return DisjunctiveOutcome("time_limit", None, np.nan, self.bound(open_bounds), np.nan, elapsed, nodes, lps,
+                                      "time limit before an incumbent" + ("; " + message if message else ""))
+        lb = self.bound(open_bounds if stopped else ())
+        gap = max(self.incumbent - lb, 0.0) / max(abs(self.incumbent), 1e-9)
+        status = "time_limit" if stopped else "optimal"
+        if status == "optimal" and not self.incumbent - lb <= self.tolerance():
+            status = "time_limit"          # only integer node problems closed within HiGHS' tolerances can leave this
+            message = "the gap is not proved within the tolerance" + ("; " + message if message else "")
+        return DisjunctiveOutcome(status, self.x, self.incumbent, lb, float(gap), elapsed, nodes, lps, message)
 
 
 def _solve_rebuild(problem, options: SolverOptions = SolverOptions(), *, start: np.ndarray | None = None,
                    tol: float = 1e-6, plunge: int = 25) -> DisjunctiveOutcome:
-    """The first disjunctive branch and bound: every node LP built and solved from scratch.
+    """The first disjunctive branch and bound: every node problem built and solved from scratch.
 
-    Kept as the reference of the benchmark (``solve_disjunctive(..., persistent=False)``).
+    Kept as the reference of the benchmark (``solve_disjunctive(..., persistent=False)``);
+    its certificate is that of :func:`solve_disjunctive`.
 
     Parameters
     ----------
     problem : TrajectoryProblem
     options : SolverOptions
-        ``time_limit`` [s], ``mip_rel_gap``, ``node_limit``.
+        ``time_limit`` [s], ``mip_rel_gap``, ``mip_abs_gap`` (cost units), ``node_limit``.
     start : ndarray, optional
         Base-column guess (states at least) used to dive for a first incumbent.
     tol : float
@@ -130,7 +234,12 @@ def _solve_rebuild(problem, options: SolverOptions = SolverOptions(), *, start: 
     A0 = base.A.tocsr()
     lps = 0
 
-    def node_lp(forced: tuple) -> tuple[float, np.ndarray | None]:
+    def node_lp(forced: tuple) -> tuple[float, float, np.ndarray | None]:
+        """(proven value, cost of the solution, base-column solution) of a node.
+
+        The value is ``inf`` for an infeasible node and nan when the solve gave no answer.
+        A node problem with integer columns is solved to a zero gap and its value is
+        HiGHS' dual bound."""
         nonlocal lps
         lps += 1
         if not forced:
@@ -164,12 +273,15 @@ def _solve_rebuild(problem, options: SolverOptions = SolverOptions(), *, start: 
                               base.offset)
         remaining = options.time_limit - (time.perf_counter() - t0)
         if remaining <= 0:
-            return np.nan, None
-        out: SolveOutcome = solve(milp, SolverOptions(time_limit=max(remaining, 1e-3), threads=options.threads,
+            return np.nan, np.nan, None
+        out: SolveOutcome = solve(milp, SolverOptions(time_limit=max(remaining, 1e-3), mip_rel_gap=0.0, mip_abs_gap=0.0,
+                                                      threads=options.threads, random_seed=options.random_seed,
                                                       presolve=options.presolve))
         if out.status != "optimal" or out.x is None:
-            return (np.inf if out.status == "infeasible" else np.nan), None
-        return out.objective + const + extra_off, out.x[:n]
+            return (np.inf if out.status == "infeasible" else np.nan), np.nan, None
+        shift = const + extra_off
+        value = min(out.bound, out.objective) if not np.isnan(out.bound) else -np.inf
+        return value + shift, out.objective + shift, out.x[:n]
 
     def worst(x: np.ndarray, forced_set: set) -> tuple[int, int, float]:
         """(family, group, violation) of the most violated free group, or (-1, -1, 0)."""
@@ -186,19 +298,13 @@ def _solve_rebuild(problem, options: SolverOptions = SolverOptions(), *, start: 
                     best = (f, g, float(v[g]))
         return best
 
-    def children(node: _Node, x: np.ndarray, f: int, g: int) -> list[tuple]:
+    def children(forced: tuple, x: np.ndarray, f: int, g: int) -> list[tuple]:
         d = fams[f]
         viol = d.violation(x)[g]
         order = np.argsort(viol)            # closest alternative first
-        return [node.forced + ((f, g, int(k)),) for k in order if possible[f][g, k]]
+        return [forced + ((f, g, int(k)),) for k in order if possible[f][g, k]]
 
-    incumbent, inc_x = np.inf, None
-    gap = float(options.mip_rel_gap)
-
-    def prunes(bound: float) -> bool:
-        if not np.isfinite(incumbent):
-            return False
-        return bound >= incumbent - max(gap * abs(incumbent), float(options.mip_abs_gap))
+    cert = _Certificate(options)
 
     def closest(point: np.ndarray, f: int, g: int) -> int | None:
         ks = [k for k in np.argsort(fams[f].violation(point)[g]) if possible[f][g, k]]
@@ -220,63 +326,61 @@ def _solve_rebuild(problem, options: SolverOptions = SolverOptions(), *, start: 
     heap: list[tuple] = []
     counter = 0
     nodes = 0
-    status = "optimal"
-    best_open = -np.inf
+    stopped = False
+    left: list[float] = []                  # values of the nodes taken but not finished when a limit stops
 
     def open_bounds() -> list[float]:
-        return [h[0] for h in heap] + [s_[0] for s_ in stack]
+        return [h[0] for h in heap] + [s_[0] for s_ in stack] + left
 
-    while stack or heap:
-        if time.perf_counter() - t0 >= options.time_limit or (options.node_limit and nodes >= options.node_limit):
-            status = "time_limit"
-            best_open = min(open_bounds())
-            break
-        if stack and not np.isfinite(incumbent) and nodes < plunge:
-            bound, depth, forced = stack.pop()
-        else:
-            if stack:                       # first incumbent found: the rest of the plunge joins the heap
-                for b_, d_, f_ in stack:
-                    heapq.heappush(heap, (b_, -d_, counter, f_))
-                    counter += 1
-                stack = []
-            bound, negdepth, _, forced = heapq.heappop(heap)
-            depth = -negdepth
-        if prunes(bound):
-            continue
-        obj, x = node_lp(forced)
-        nodes += 1
-        if x is None:
-            if np.isnan(obj):               # time limit or solver error inside the LP
-                status = "time_limit"
-                best_open = min([bound] + open_bounds())
+    while True:
+        while stack or heap:
+            if time.perf_counter() - t0 >= options.time_limit or (options.node_limit and nodes >= options.node_limit):
+                stopped = True
                 break
-            continue
-        if prunes(obj):
-            continue
-        f, g, _ = worst(x, set(forced))
-        if f < 0:
-            incumbent, inc_x = obj, x
-            continue
-        kids = children(_Node(obj, forced, depth), x, f, g)
-        if not np.isfinite(incumbent) and nodes < plunge:
-            for ch in reversed(kids):       # closest alternative on top
-                stack.append((obj, depth + 1, ch))
-        else:
-            for ch in kids:
-                heapq.heappush(heap, (obj, -(depth + 1), counter, ch))
-                counter += 1
-    elapsed = time.perf_counter() - t0
-    if inc_x is None:
-        if status == "optimal":
-            return DisjunctiveOutcome("infeasible", None, np.nan, np.inf, np.nan, elapsed, nodes, lps)
-        return DisjunctiveOutcome("time_limit", None, np.nan, best_open, np.nan, elapsed, nodes, lps,
-                                  "time limit before an incumbent")
-    if status == "optimal":
-        bound = incumbent
-    else:
-        bound = min(best_open, incumbent)
-    g = abs(incumbent - bound) / max(abs(incumbent), 1e-9)
-    return DisjunctiveOutcome(status, inc_x, incumbent, bound, g, elapsed, nodes, lps)
+            if stack and not np.isfinite(cert.incumbent) and nodes < plunge:
+                bound, depth, forced = stack.pop()
+            else:
+                if stack:                       # first incumbent found: the rest of the plunge joins the heap
+                    for b_, d_, f_ in stack:
+                        heapq.heappush(heap, (b_, -d_, counter, f_))
+                        counter += 1
+                    stack = []
+                bound, negdepth, _, forced = heapq.heappop(heap)
+                depth = -negdepth
+            if cert.prunes(bound):
+                cert.park(bound, (bound, depth, forced))
+                continue
+            value, cost, x = node_lp(forced)
+            nodes += 1
+            if x is None:
+                if np.isnan(value):             # time limit or solver error inside the node problem
+                    stopped = True
+                    left = [bound]
+                    break
+                continue
+            f, g, _ = worst(x, set(forced))
+            if f < 0:
+                cert.offer(cost, value, x)
+                continue
+            if cert.prunes(value):
+                cert.park(value, (value, depth, forced))
+                continue
+            kids = children(forced, x, f, g)
+            if not np.isfinite(cert.incumbent) and nodes < plunge:
+                for ch in reversed(kids):       # closest alternative on top
+                    stack.append((value, depth + 1, ch))
+            else:
+                for ch in kids:
+                    heapq.heappush(heap, (value, -(depth + 1), counter, ch))
+                    counter += 1
+        back = [] if stopped else cert.reopen()
+        if not back:
+            break
+        for b_, d_, f_ in back:                 # closed by the gap of an incumbent since improved
+            heapq.heappush(heap, (b_, -d_, counter, f_))
+            counter += 1
+    return cert.outcome(stopped, open_bounds(), time.perf_counter() - t0, nodes, lps,
+                        f"{cert.n_parked} nodes closed by the gap")
 
 
 class _NodeLp:
@@ -370,6 +474,9 @@ class _NodeLp:
         # about half the time of the defaults (dual steepest edge, row/column switch) from a warm basis
         h.setOptionValue("simplex_dual_edge_weight_strategy", 1)
         h.setOptionValue("simplex_price_strategy", 2)
+        if self.integer:          # node problems with integer columns: their values are used as bounds
+            h.setOptionValue("mip_rel_gap", 0.0)
+            h.setOptionValue("mip_abs_gap", 0.0)
         integ = np.zeros(n_all, dtype=np.int32)
         integ[: self.n] = base.integer
         st = h.passModel(n_all, m_all, int(A.nnz), int(highspy.MatrixFormat.kColwise), int(highspy.ObjSense.kMinimize),
@@ -486,8 +593,12 @@ class _NodeLp:
         lo = float(lp.col_lower_[col])
         self.h.changeColsBounds(1, np.array([col], dtype=np.int32), np.array([lo]), np.array([value], dtype=float))
 
-    def solve(self, forced: tuple, time_limit: float, basis=None) -> tuple[float, np.ndarray | None]:
-        """LP value (``inf``: infeasible, ``nan``: no answer) and base-column solution of a node."""
+    def solve(self, forced: tuple, time_limit: float, basis=None) -> tuple[float, float, np.ndarray | None]:
+        """Proven value, cost of the solution and base-column solution of a node.
+
+        The value is the LP's optimal value (``inf``: infeasible, ``nan``: no answer); with
+        integer columns the node problem is solved to a zero gap and the value is HiGHS'
+        dual bound (at most the cost of the solution)."""
         new = set(forced)
         self._set(self.forced - new, False)
         self._set(new - self.forced, True)
@@ -507,100 +618,213 @@ class _NodeLp:
         info = h.getInfo()
         self.iterations += max(int(info.simplex_iteration_count), 0)
         if ms == K.kInfeasible:
-            return np.inf, None
+            return np.inf, np.inf, None
         if ms != K.kOptimal:
-            return np.nan, None
+            return np.nan, np.nan, None
         x = np.asarray(h.getSolution().col_value, dtype=float)
         if self.split is not None:
             x = self.split[3] @ x + self.split[4]
-        return float(info.objective_function_value), x[: self.n]
+        cost = float(info.objective_function_value)
+        value = cost
+        if self.integer:
+            db = float(info.mip_dual_bound)
+            value = min(cost, db) if not np.isnan(db) else -np.inf
+        return value, cost, x[: self.n]
 
     def basis(self):
         return self.h.getBasis()
 
 
-def mirror(problem, tol: float = 1e-7) -> tuple[int, float] | None:
-    r"""A reflection that maps the problem onto itself, as ``(axis, c)``, or None.
+def mirror(problem, rtol: float | None = None) -> tuple[int, float] | None:
+    r"""A reflection that maps the model onto itself, as ``(axis, c)``, or None.
 
-    ``axis`` 1: :math:`y \to 2c - y,\ v_y \to -v_y,\ u_y \to -u_y` for every vehicle (axis
-    0: the same in x).  The reflection is a symmetry when it maps the base rows, the
-    column bounds and every group of every (hard) disjunction onto rows, bounds and groups
-    of the same problem, and leaves the cost unchanged.  Rows are compared by seeded
-    random projections of their coefficients (a row and its negation are one equality).
+    ``axis`` 1: :math:`y \to 2c - y,\ v_y \to -v_y,\ u_y \to -u_y` for every vehicle and
+    step (axis 0: the same in x), with ``c`` the first vehicle's initial coordinate.  It is
+    a symmetry when, on the data of the model that is solved (``problem.base.build()`` and
+    the disjunctions),
+
+    * every column it negates costs nothing (the cost and its offset are unchanged),
+    * it maps every column's bounds onto the same column's bounds,
+    * it maps the rows one-to-one onto the rows (coefficients and both bounds; a row and
+      its negation with the bounds swapped are one constraint), and
+    * it maps the groups of every disjunction one-to-one onto the groups of the same
+      family, the alternatives of a group one-to-one onto the alternatives of its image.
+
+    Rows are matched by sorting canonical records, and each matched pair is compared in
+    every coefficient and bound, so a reported symmetry is a bijection of the model's data
+    within the tolerance below, never a hash.  Soft disjunctions are not handled (None).
+
+    Two numbers match when they are equal (infinities included) or differ by at most
+    ``rtol * m``, ``m`` the magnitude of the operands of the mirrored number (for a row
+    bound :math:`l - a\cdot t`: :math:`|l| + \sum_j |a_j t_j|`; for a coefficient: the
+    row's largest; for a column bound :math:`t - u`: :math:`|t| + |u|`).  Every number of
+    the model is computed in double precision from the scenario's data by products and
+    sums, the longest the cumulative sums over the ``N`` steps of the reachable-state
+    bounds, so a number and its mirror image computed along the mirrored path differ by
+    at most about :math:`(N + 4)\,\varepsilon\, m` each (:math:`\varepsilon = 2^{-52}`).  The
+    default :math:`r_{tol} = 16 (N + 4)\varepsilon` (5.6e-13 at ``N = 155``: 2e-8 m on
+    Example 1's coordinates of 4e4 m) covers these rounding differences of both numbers
+    with a margin of 8, and is far below any difference a model means (a box moved by a
+    micrometre) and below HiGHS' primal feasibility tolerance (1e-7 on rows and bounds),
+    so the plans the cut excludes have mirror images that HiGHS cannot tell from feasible.
 
     Then for any optimum :math:`z^*` its mirror image is an optimum too, and one of the two
     has :math:`y_{p,i} \le c` at any chosen vehicle ``p`` and step ``i``: adding that
-    single bound changes the feasible set but not the optimal cost.
+    single bound changes the feasible set but not the optimal cost, and every lower bound
+    proved with it is a lower bound of the problem without it.
+
+    Parameters
+    ----------
+    problem : TrajectoryProblem
+    rtol : float, optional
+        Relative tolerance (default :math:`16 (N + 4)\varepsilon`).
+
+    Returns
+    -------
+    (int, float) or None
+        The axis (0: x, 1: y) and the coordinate of the mirror line [m].
     """
     if any(d.m_slot is not None for d in problem.disjunctions):
         return None
+    if rtol is None:
+        rtol = 16.0 * (problem.N + 4) * float(np.finfo(float).eps)
     lay = problem.layout
     base = problem.base.build()
     n = base.n_vars
     for axis in (1, 0):
-        cs = problem.s0[:, axis]
-        if not (np.allclose(cs, cs[0]) and np.allclose(problem.s0[:, 2 + axis], 0.0)):
-            continue
-        c = float(cs[0])
+        c = float(problem.s0[0, axis])
         sign = np.ones(n)
         shift = np.zeros(n)
         sign[lay.s[..., axis].ravel()] = -1.0
         sign[lay.s[..., 2 + axis].ravel()] = -1.0
         sign[lay.u[..., axis].ravel()] = -1.0
         shift[lay.s[..., axis].ravel()] = 2.0 * c
-        if _is_symmetry(base, problem.disjunctions, sign, shift, tol):
+        if _is_symmetry(base, problem.disjunctions, sign, shift, rtol):
             return axis, c
     return None
 
 
-def _is_symmetry(base, fams, sign, shift, tol) -> bool:
-    """Whether ``z -> sign * z + shift`` maps the base model and the disjunctions onto themselves."""
-    scale = max(1.0, float(np.max(np.abs(shift))))
-    # costs and column bounds
-    if np.any(np.abs(base.c[sign < 0]) > 0):
-        return False
-    lb2 = np.where(sign < 0, shift - base.ub, base.lb)
-    ub2 = np.where(sign < 0, shift - base.lb, base.ub)
-    def same(a, b):
-        with np.errstate(invalid="ignore"):
-            return bool(np.all((a == b) | (np.abs(a - b) <= tol * scale)))
+def _fin(a: np.ndarray) -> np.ndarray:
+    """``|a|`` with infinities as 0 (a magnitude for a tolerance; infinities must match exactly)."""
+    a = np.abs(np.asarray(a, dtype=float))
+    return np.where(np.isfinite(a), a, 0.0)
 
-    if not (same(lb2, base.lb) and same(ub2, base.ub)):
+
+def _close(a: np.ndarray, b: np.ndarray, atol: np.ndarray) -> bool:
+    """All equal (infinities of one sign included) or finite and within ``atol``."""
+    with np.errstate(invalid="ignore"):
+        ok = (a == b) | (np.isfinite(a) & np.isfinite(b) & (np.abs(a - b) <= atol))
+    return bool(np.all(ok))
+
+
+def _quantise(v: np.ndarray, h: float) -> np.ndarray:
+    """Sort keys: ``v`` on a grid of ``h`` (infinities as +-1e300).  Only orders the records: every
+    matched pair is compared with the tolerance afterwards, so a value on a grid boundary can
+    only make a true symmetry go unnoticed, never make a false one pass."""
+    with np.errstate(invalid="ignore", over="ignore"):
+        q = np.round(np.asarray(v, dtype=float) / h)
+    return np.where(np.isfinite(v), q, np.sign(v) * 1e300)
+
+
+def _row_records(A: sp.csr_matrix, lo, hi, mlo, mhi, hv: float, hb: float) -> dict:
+    """Rows by number of entries: (sort keys, cols, vals, lo, hi, magnitudes of lo and hi, largest |coefficient|).
+
+    A row and its negation with swapped bounds are one constraint: the first coefficient of
+    largest magnitude (within 1e-6) is made positive."""
+    nnz = np.diff(A.indptr)
+    out = {}
+    for L in np.unique(nnz):
+        L = int(L)
+        r = np.flatnonzero(nnz == L)
+        idx = A.indptr[r][:, None] + np.arange(L)
+        cols = A.indices[idx].astype(np.int64)
+        vals = A.data[idx].astype(float)
+        if L:
+            amax = np.max(np.abs(vals), axis=1)
+            lead = np.argmax(np.abs(vals) >= (1.0 - 1e-6) * amax[:, None], axis=1)
+            s = np.where(vals[np.arange(r.size), lead] < 0, -1.0, 1.0)
+        else:
+            amax, s = np.zeros(r.size), np.ones(r.size)
+        vals = vals * s[:, None]
+        pos = s > 0
+        l2, h2 = np.where(pos, lo[r], -hi[r]), np.where(pos, hi[r], -lo[r])
+        ml, mh = np.where(pos, mlo[r], mhi[r]), np.where(pos, mhi[r], mlo[r])
+        key = np.column_stack([cols.astype(float), _quantise(vals, hv), _quantise(l2, hb), _quantise(h2, hb)])
+        o = np.lexsort(key.T[::-1])
+        out[L] = tuple(a[o] for a in (cols, vals, l2, h2, ml, mh, amax))
+    return out
+
+
+def _group_records(cols, vals, rhs, mrhs, hv: float, hb: float) -> tuple:
+    """Groups of one disjunction as canonical records: entries of an alternative by column,
+    alternatives of a group and then the groups sorted by their keys."""
+    G, K, L = cols.shape
+    o = np.argsort(cols, axis=2, kind="stable")
+    cols = np.take_along_axis(cols, o, axis=2)
+    vals = np.take_along_axis(vals, o, axis=2)
+    amax = np.max(np.abs(vals), axis=2) if L else np.zeros((G, K))
+    key = np.concatenate([cols.astype(float), _quantise(vals, hv), _quantise(rhs, hb)[..., None]], axis=2)
+    flat = key.reshape(G * K, -1)
+    gid = np.repeat(np.arange(G), K)
+    alt = np.lexsort(tuple(flat.T[::-1]) + (gid,)).reshape(G, K) - (np.arange(G) * K)[:, None]
+    take = (lambda a: np.take_along_axis(a, alt.reshape((G, K) + (1,) * (a.ndim - 2)), axis=1))
+    cols, vals, rhs, mrhs, amax, key = (take(a) for a in (cols, vals, rhs, mrhs, amax, key))
+    grp = np.lexsort(key.reshape(G, -1).T[::-1])
+    return tuple(a[grp] for a in (cols, vals, rhs, mrhs, amax))
+
+
+def _is_symmetry(base, fams, sign, shift, rtol: float) -> bool:
+    """Whether ``z -> sign * z + shift`` maps the base model and the (hard) disjunctions onto themselves.
+
+    See :func:`mirror` for what is compared and the tolerance ``rtol``."""
+    flip = sign < 0
+    if np.any(base.c[flip] != 0.0):          # then c.(S z + t) = c.z: cost and offset unchanged
         return False
-    rng = np.random.default_rng(12345)
-    w = rng.standard_normal((base.n_vars, 2))
+    # column bounds: z_j in [l, u] -> z'_j in [t - u, t - l]
+    lb2 = np.where(flip, shift - base.ub, base.lb)
+    ub2 = np.where(flip, shift - base.lb, base.ub)
+    if not (_close(lb2, base.lb, rtol * (_fin(shift) + _fin(base.ub)))
+            and _close(ub2, base.ub, rtol * (_fin(shift) + _fin(base.lb)))):
+        return False
+    # rows: l <= a.z <= u  ->  l - a.t <= (a S).z' <= u - a.t
     A = base.A.tocsr()
-    # rows: a.z in [l, u]  ->  (a*sign).z in [l - a.shift, u - a.shift]
-    As = A @ sp.diags(sign)
-    ash = A @ shift
-
-    def canon(M, lo, hi):
-        p = M @ w
-        flip = (p[:, 0] < 0)
-        p[flip] *= -1.0
-        p = np.round(p, 8)                  # ties (a row and its opposite face) must sort by their bounds
-        lo2, hi2 = np.where(flip, -hi, lo), np.where(flip, -lo, hi)
-        key = np.column_stack([p, np.nan_to_num(lo2, posinf=1e300, neginf=-1e300),
-                               np.nan_to_num(hi2, posinf=1e300, neginf=-1e300)])
-        return key[np.lexsort(key.T[::-1])]
-
-    k1, k2 = canon(A, base.rl, base.ru), canon(As, base.rl - ash, base.ru - ash)
-    if k1.shape != k2.shape or not np.allclose(k1, k2, rtol=1e-9, atol=tol * scale):
+    A.sort_indices()
+    As = A.copy()
+    As.data = As.data * sign[As.indices]
+    at = A @ shift
+    mt = abs(A) @ _fin(shift)
+    finite_b = np.concatenate([base.rl[np.isfinite(base.rl)], base.ru[np.isfinite(base.ru)], [1.0]])
+    hb = 1e-9 * float(np.max(np.abs(finite_b)))
+    hv = 1e-9 * max(1.0, float(np.max(np.abs(A.data), initial=0.0)))
+    r1 = _row_records(A, base.rl, base.ru, _fin(base.rl), _fin(base.ru), hv, hb)
+    r2 = _row_records(As, base.rl - at, base.ru - at, _fin(base.rl) + mt, _fin(base.ru) + mt, hv, hb)
+    if r1.keys() != r2.keys():
         return False
+    for L in r1:
+        c1, v1, l1, h1, ml1, mh1, a1 = r1[L]
+        c2, v2, l2, h2, ml2, mh2, a2 = r2[L]
+        if c1.shape != c2.shape or not np.array_equal(c1, c2):
+            return False
+        if not (_close(v1, v2, rtol * np.maximum(a1, a2)[:, None]) and _close(l1, l2, rtol * np.maximum(ml1, ml2))
+                and _close(h1, h2, rtol * np.maximum(mh1, mh2))):
+            return False
+    # disjunctions: a.z <= beta  ->  (a S).z' <= beta - a.t
     for d in fams:
         G, K, L = d.cols.shape
-        p = np.einsum("gkl,gklj->gkj", d.vals, w[d.cols])                  # (G, K, 2)
-        ps = np.einsum("gkl,gklj->gkj", d.vals * sign[d.cols], w[d.cols])
-        r2 = d.rhs - np.sum(d.vals * shift[d.cols], axis=-1)
-
-        def gkey(P, rhs):
-            rows = np.round(np.concatenate([P, rhs[..., None] / scale], axis=-1), 8)     # (G, K, 3)
-            o = np.argsort(rows[..., 0] + 1e-3 * rows[..., 1], axis=1, kind="stable")
-            rows = np.take_along_axis(rows, o[..., None], axis=1).reshape(G, -1)
-            return rows[np.lexsort(rows.T[::-1])]
-
-        g1, g2 = gkey(p, d.rhs), gkey(ps, r2)
-        if not np.allclose(g1, g2, rtol=1e-9, atol=tol):
+        if not G:
+            continue
+        vals = np.asarray(d.vals, dtype=float)
+        rhs = np.asarray(d.rhs, dtype=float)
+        vt = vals * shift[d.cols]
+        hb_d = 1e-9 * max(1.0, float(np.max(_fin(rhs))))
+        hv_d = 1e-9 * max(1.0, float(np.max(np.abs(vals), initial=0.0)))
+        g1 = _group_records(d.cols, vals, rhs, _fin(rhs), hv_d, hb_d)
+        g2 = _group_records(d.cols, vals * sign[d.cols], rhs - vt.sum(axis=-1), _fin(rhs) + np.abs(vt).sum(axis=-1),
+                            hv_d, hb_d)
+        if not np.array_equal(g1[0], g2[0]):
+            return False
+        if not (_close(g1[1], g2[1], rtol * np.maximum(g1[4], g2[4])[..., None])
+                and _close(g1[2], g2[2], rtol * np.maximum(g1[3], g2[3]))):
             return False
     return True
 
@@ -686,7 +910,7 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
     ----------
     problem : TrajectoryProblem
     options : SolverOptions
-        ``time_limit`` [s], ``mip_rel_gap``, ``node_limit``.
+        ``time_limit`` [s], ``mip_rel_gap``, ``mip_abs_gap`` (cost units), ``node_limit``.
     start : ndarray, optional
         Base-column guess (states at least) used to dive for a first incumbent.
     tol : float
@@ -724,7 +948,9 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
     Returns
     -------
     DisjunctiveOutcome
-        ``message`` reports the LP time and the simplex iterations.
+        ``bound`` is the least value among the incumbent, the open nodes and the nodes
+        closed by the gap, ``gap`` is computed from it; ``message`` reports the LP time, the
+        simplex iterations and the nodes closed by the gap.
     """
     if not persistent:
         return _solve_rebuild(problem, options, start=start, tol=tol, plunge=plunge)
@@ -737,11 +963,11 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
     lps = 0
     pruned_early = 0
 
-    def node_lp(forced: tuple, basis=None) -> tuple[float, np.ndarray | None]:
+    def node_lp(forced: tuple, basis=None) -> tuple[float, float, np.ndarray | None]:
         nonlocal lps
         remaining = options.time_limit - (time.perf_counter() - t0)
         if remaining <= 0:
-            return np.nan, None
+            return np.nan, np.nan, None
         lps += 1
         return lp.solve(forced, remaining, basis)
 
@@ -807,18 +1033,12 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
     def options_of(plo, phi, f: int, g: int) -> np.ndarray:
         return prop.possible(plo, phi)[f][g]
 
-    incumbent, inc_x = np.inf, None
-    gap = float(options.mip_rel_gap)
-
-    def prunes(bound: float) -> bool:
-        if not np.isfinite(incumbent):
-            return False
-        return bound >= incumbent - max(gap * abs(incumbent), float(options.mip_abs_gap))
+    cert = _Certificate(options)
 
     plo0, phi0 = prop.root()
     sym = mirror(problem) if symmetry else None
     if sym is not None:
-        obj0, x0 = node_lp(())
+        _, _, x0 = node_lp(())
         f0, g0, _ = (-1, -1, 0.0) if x0 is None else worst(x0, set())
         if f0 >= 0:
             axis, c = sym
@@ -864,100 +1084,101 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
     heap: list[tuple] = []
     counter = 0
     nodes = 0
-    status = "optimal"
-    best_open = -np.inf
+    stopped = False
+    left: list[float] = []                  # values of the nodes taken but not finished when a limit stops
 
     def open_bounds() -> list[float]:
-        return [h[0] for h in heap] + [s_[0] for s_ in stack]
+        return [h[0] for h in heap] + [s_[0] for s_ in stack] + left
 
-    def classify(obj: float, x: np.ndarray | None, forced: tuple, plo, phi):
-        """None: closed (infeasible, pruned or a new incumbent); else the group to branch on."""
-        nonlocal incumbent, inc_x
-        if x is None or prunes(obj):
+    def classify(value: float, cost: float, x: np.ndarray | None, forced: tuple, plo, phi, depth: int):
+        """None: closed (infeasible, a plan, or kept by the gap); else the group to branch on."""
+        if x is None:
             return None
         f, g, _ = worst(x, {(ff, gg) for (ff, gg, _) in forced},
                         prop.possible(plo, phi) if branching == "fewest" else None)
         if f < 0:
-            if obj < incumbent:
-                incumbent, inc_x = obj, x
+            cert.offer(cost, value, x)
+            return None
+        if cert.prunes(value):
+            cert.park(value, (value, depth, forced, plo, phi))
             return None
         return f, g
 
-    timed_out = False
-    while (stack or heap) and not timed_out:
-        if time.perf_counter() - t0 >= options.time_limit or (options.node_limit and nodes >= options.node_limit):
-            status = "time_limit"
-            best_open = min(open_bounds())
-            break
-        if stack and not np.isfinite(incumbent) and nodes < plunge:
-            bound, depth, forced, plo, phi, basis, pre = stack.pop()
-        else:
-            if stack:
-                for e in stack:
+    while True:
+        while (stack or heap) and not stopped:
+            if time.perf_counter() - t0 >= options.time_limit or (options.node_limit and nodes >= options.node_limit):
+                stopped = True
+                break
+            if stack and not np.isfinite(cert.incumbent) and nodes < plunge:
+                bound, depth, forced, plo, phi, basis, pre = stack.pop()
+            else:
+                if stack:
+                    for e in stack:
+                        heapq.heappush(heap, (e[0], -e[1], counter) + e[2:])
+                        counter += 1
+                    stack = []
+                bound, negdepth, _, forced, plo, phi, basis, pre = heapq.heappop(heap)
+                depth = -negdepth
+            if cert.prunes(bound):
+                cert.park(bound, (bound, depth, forced, plo, phi))
+                continue
+            if pre is None:
+                value, cost, x = node_lp(forced, basis if keep_basis else None)
+                nodes += 1
+                if x is None and np.isnan(value):
+                    stopped = True
+                    left = [bound]
+                    break
+                fg = classify(value, cost, x, forced, plo, phi, depth)
+                if fg is None:
+                    continue
+                f, g = fg
+                basis = lp.basis() if keep_basis else None
+                fresh = True                        # the LP holds this node's optimum
+            else:
+                value, x, f, g = pre
+                fresh = False
+            viol = fams[f].violation(x)[g]
+            allowed = options_of(plo, phi, f, g) if propagate else prop_static[f][g]
+            kids = []
+            for k in np.argsort(viol):              # closest alternative first
+                if not allowed[k]:
+                    continue
+                ch = settle(forced, plo, phi, ((f, g, int(k)),))
+                if ch is None:
+                    pruned_early += 1
+                    continue
+                kids.append(ch)
+            entries = []
+            for ch in kids:
+                if not eager:
+                    entries.append((value, depth + 1, *ch, basis, None))
+                    continue
+                cvalue, ccost, cx = node_lp(ch[0], None if fresh or not keep_basis else basis)
+                nodes += 1
+                fresh = False
+                if cx is None and np.isnan(cvalue):
+                    stopped = True
+                    left = [value]                  # the parent's value bounds every child
+                    break
+                cfg = classify(cvalue, ccost, cx, ch[0], ch[1], ch[2], depth + 1)
+                if cfg is not None:
+                    entries.append((cvalue, depth + 1, *ch, lp.basis() if keep_basis else None, (cvalue, cx) + cfg))
+            if not np.isfinite(cert.incumbent) and nodes < plunge:
+                for e in reversed(entries):
+                    stack.append(e)
+            else:
+                for e in entries:
                     heapq.heappush(heap, (e[0], -e[1], counter) + e[2:])
                     counter += 1
-                stack = []
-            bound, negdepth, _, forced, plo, phi, basis, pre = heapq.heappop(heap)
-            depth = -negdepth
-        if prunes(bound):
-            continue
-        if pre is None:
-            obj, x = node_lp(forced, basis if keep_basis else None)
-            nodes += 1
-            if x is None and np.isnan(obj):
-                status = "time_limit"
-                best_open = min([bound] + open_bounds())
-                break
-            fg = classify(obj, x, forced, plo, phi)
-            if fg is None:
-                continue
-            f, g = fg
-            basis = lp.basis() if keep_basis else None
-            fresh = True                        # the LP holds this node's optimum
-        else:
-            obj, x, f, g = pre
-            fresh = False
-        viol = fams[f].violation(x)[g]
-        allowed = options_of(plo, phi, f, g) if propagate else prop_static[f][g]
-        kids = []
-        for k in np.argsort(viol):              # closest alternative first
-            if not allowed[k]:
-                continue
-            ch = settle(forced, plo, phi, ((f, g, int(k)),))
-            if ch is None:
-                pruned_early += 1
-                continue
-            kids.append(ch)
-        entries = []
-        for ch in kids:
-            if not eager:
-                entries.append((obj, depth + 1, *ch, basis, None))
-                continue
-            cobj, cx = node_lp(ch[0], None if fresh or not keep_basis else basis)
-            nodes += 1
-            fresh = False
-            if cx is None and np.isnan(cobj):
-                status, timed_out = "time_limit", True
-                best_open = min([obj] + open_bounds())
-                break
-            cfg = classify(cobj, cx, ch[0], ch[1], ch[2])
-            if cfg is not None:
-                entries.append((cobj, depth + 1, *ch, lp.basis() if keep_basis else None, (cobj, cx) + cfg))
-        if not np.isfinite(incumbent) and nodes < plunge:
-            for e in reversed(entries):
-                stack.append(e)
-        else:
-            for e in entries:
-                heapq.heappush(heap, (e[0], -e[1], counter) + e[2:])
-                counter += 1
+        back = [] if stopped else cert.reopen()
+        if not back:
+            break
+        for (b_, d_, f_, plo_, phi_) in back:       # closed by the gap of an incumbent since improved
+            heapq.heappush(heap, (b_, -d_, counter, f_, plo_, phi_, None, None))
+            counter += 1
     elapsed = time.perf_counter() - t0
     stats = (f"LP time {lp.lp_time:.3f} s, {lp.iterations} simplex iterations, {pruned_early} children closed "
-             f"by propagation" + ("" if sym is None else f", mirror symmetry about {'xy'[sym[0]]} = {sym[1]:g}"))
-    if inc_x is None:
-        if status == "optimal":
-            return DisjunctiveOutcome("infeasible", None, np.nan, np.inf, np.nan, elapsed, nodes, lps, stats)
-        return DisjunctiveOutcome("time_limit", None, np.nan, best_open, np.nan, elapsed, nodes, lps,
-                                  "time limit before an incumbent; " + stats)
-    bound = incumbent if status == "optimal" else min(best_open, incumbent)
-    g = abs(incumbent - bound) / max(abs(incumbent), 1e-9)
-    return DisjunctiveOutcome(status, inc_x, incumbent, bound, g, elapsed, nodes, lps, stats)
+             f"by propagation, {cert.n_parked} nodes closed by the gap"
+             + ("" if sym is None else f", mirror symmetry about {'xy'[sym[0]]} = {sym[1]:g}"))
+    return cert.outcome(stopped, open_bounds(), elapsed, nodes, lps, stats)
