@@ -3,7 +3,7 @@
 So far: the Bayesian map updates (:mod:`uavtraj.coop.bayes`, eqs. 7.5.20, 7.5.21
 corrected, 7.6.22 corrected, 7.6.23).
 
-The architecture of 7.2-7.8, built and simulated (issue 9):
+The architecture of 7.2-7.8, built and simulated:
 :mod:`~uavtraj.coop.information` (information base, UAV states, 7.3),
 :mod:`~uavtraj.coop.maps` (sensors and map dynamics, 7.5-7.6),
 :mod:`~uavtraj.coop.tasks` (task automaton and thresholds, 7.6),

@@ -2,8 +2,7 @@
 
 :mod:`uavtraj.coop.trajectory` talks to a MILP through ``MilpBuilder.add_vars``,
 ``MilpBuilder.add_rows``, ``MilpBuilder.build`` and ``solve(model, SolverOptions)``.
-This module was a stand-in while :mod:`uavtraj.milp` (issue 5) was not on main; it now
-re-exports the library's own classes.
+It re-exports the library's own classes.
 """
 
 from __future__ import annotations

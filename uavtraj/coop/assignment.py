@@ -17,7 +17,7 @@ Two corrections, both said plainly:
 * **7.7.25.** The printed :math:`J_2 = 1-\operatorname{softStep}(m_j, 1, s_{J_2})` *falls*
   with :math:`m_j`; under the minimisation of 7.7.29 it makes covered targets cheaper and
   piles the team onto one target, the opposite of "each target should be visited by at
-  least one UAV".  ``derivations/ch7_assignment.py`` (issue 3) proves it; we use
+  least one UAV".  ``derivations/ch7_assignment.py`` proves it; we use
   :math:`\operatorname{softStep}(m_j, 1, s_{J_2})` (``printed_J2=True`` restores the print).
 * **A product of factors in [0, 1]** lets one vanishing factor decide alone: a path
   that keeps clear of every threat has :math:`P_{hit}\approx 0`, a certain target has

@@ -22,7 +22,7 @@ the circle is :math:`1/c` whatever the speed.
 
 **Conflict area (7.3, corrected).**  The printed radius
 :math:`\sqrt{(T\Delta t v_{max})^2 + 4r_{max}^2}` is smaller than the reach of a straight run
-ending in its loiter circle (the derivations of issue 3 show a counterexample);
+ending in its loiter circle (``derivations/ch7_loiter.py`` shows a counterexample);
 :func:`conflict_radius` uses the sound :math:`T\Delta t\,v_{max} + 2r_{max}`.
 
 Units: positions [km], velocities [km/s] in this module (the MILP's units), times [s].

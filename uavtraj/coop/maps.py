@@ -7,8 +7,8 @@ or :math:`b = 0`; readings are conditionally independent given the cell's state
 its likelihood ratios are :math:`\alpha = p_d/p_f` (the thesis' accuracy, 7.6.1) and
 :math:`\beta = (1-p_d)/(1-p_f)`.  A detection multiplies the odds of the cell by
 :math:`\alpha` (eq. 7.5.20), a non-detection by :math:`\beta` — the *corrected* 7.5.21:
-the printed :math:`(1-p)/(1+(\alpha-1)p)` is one minus 7.5.20 (issue 3,
-``derivations/ch7_bayes.py``); the updates are those of :mod:`uavtraj.coop.bayes`.
+the printed :math:`(1-p)/(1+(\alpha-1)p)` is one minus 7.5.20
+(``derivations/ch7_bayes.py``); the updates are those of :mod:`uavtraj.coop.bayes`.
 An attack multiplies the target probability by
 :math:`1-p_D` (eq. 7.6.23).
 

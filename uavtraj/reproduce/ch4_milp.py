@@ -36,8 +36,8 @@ EX2_MAX_STEP_THESIS = 5473.0
 EX2_COST_THESIS = 1.1899e13
 #: Example 2 is flown for this long [s]: the thesis' slowest UAV (UAV1) took 1286 s.
 EX2_MAX_TIME = 1500.0
-#: Per-step limit [s] of UAV1 flown alone (ex-4.11): long enough that every step reaches its gap
-#: (the longest took 9.2 s in a 1500 s run), as the thesis' CPLEX had no limit.
+#: Per-step limit [s] of UAV1 flown alone (ex-4.11), meant to let every step reach its gap (the
+#: thesis' CPLEX had no limit); the target's rows count the steps that did (``optimal_steps``).
 EX2_ALONE_TIME_LIMIT = 20.0
 
 #: 4.12: success rate of the 100 random scenarios and the per-step limit [s].
