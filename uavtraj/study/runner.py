@@ -32,6 +32,7 @@ from typing import Any, Callable, Iterator, Sequence
 
 import numpy as np
 
+from .._atomic import jsonable
 from ..errors import Interrupted, ScenarioError
 from ..scenario import Scenario, random_scenario
 from .metrics import Plan, evaluate
@@ -180,7 +181,7 @@ def run_task(task: StudyTask) -> dict[str, Any]:
         met = evaluate(plan, sc)
         rec.update(met.to_dict())
         rec.update({"status": plan.status, "reason": plan.message, "n_waypoints": int(len(plan.waypoints)),
-                    "extra": _jsonable(plan.extra),
+                    "extra": jsonable(plan.extra),
                     "path": np.round(np.asarray(plan.waypoints)[:, :2], 4).tolist()})
     except Exception as e:  # a planner that raises is a failure of that planner, not of the study
         rec.update({"success": False, "status": "error", "reason": f"{type(e).__name__}: {e}",
@@ -191,22 +192,6 @@ def run_task(task: StudyTask) -> dict[str, Any]:
     rec["inputs_hash"] = task.inputs_hash()
     rec["version"] = __version__
     return rec
-
-
-def _jsonable(v: Any) -> Any:
-    if isinstance(v, dict):
-        return {str(k): _jsonable(x) for k, x in v.items()}
-    if isinstance(v, (list, tuple)):
-        return [_jsonable(x) for x in v]
-    if isinstance(v, np.ndarray):
-        return _jsonable(v.tolist())
-    if isinstance(v, (np.integer,)):
-        return int(v)
-    if isinstance(v, (np.floating, float)):
-        return float(v) if np.isfinite(v) else None
-    if isinstance(v, np.bool_):
-        return bool(v)
-    return v
 
 
 def _is_record(r: Any) -> bool:
@@ -258,7 +243,9 @@ def load_records(out: str | Path) -> list[dict[str, Any]]:
 def _progress(total: int, initial: int, quiet: bool):
     from tqdm import tqdm
 
-    disable = quiet or os.environ.get("UAVTRAJ_QUIET") == "1" or not os.isatty(2)
+    from .._env import quiet as env_quiet
+
+    disable = quiet or env_quiet() or not os.isatty(2)
     return tqdm(total=total, initial=initial, unit="run", desc="study", disable=disable, smoothing=0.1)
 
 
