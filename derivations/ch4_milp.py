@@ -12,6 +12,10 @@ r"""Chapter 4's MILP formulation: point mass, polygons, soft boxes, collisions, 
 * 4.12.34-4.12.36 — the line-of-sight box: lines at distance :math:`R` from the radar,
   two parallel and two perpendicular to the line of sight (symbolic);
 * 4.12.37 — the printed reward weights every softness variable by :math:`w_1 + w_2`;
+* 4.9 — Example 1's printed costs fall from N = 120 to 130, which no weights with
+  :math:`p \le q` allow (truncation argument, checked on the printed numbers); the
+  unprinted weights :math:`q = (1,1,0,0)`, :math:`p = (100,100,0,0)` reproduce them
+  (ex-4.9);
 * 4.11 — Example 2's printed cost (4.8.29) over 10 s has a basin 37.5 km deep round the
   UAVs' way (:func:`uavtraj.milp.one_norm_basin`), which the printed arrivals would have
   had to climb out of against the cost.
@@ -28,7 +32,7 @@ import sympy as sp
 from ._claims import Claim, equal_to, holds, verdicts
 from ._core import Verdict
 
-__all__ = ["claims", "check", "example_2_basin", "zoh_matrices", "polygon_vertex_radius"]
+__all__ = ["claims", "check", "example_1_costs", "example_2_basin", "zoh_matrices", "polygon_vertex_radius"]
 
 dt, tau = sp.symbols("Delta_t tau", positive=True)
 vmax = sp.Symbol("v_max", positive=True)
@@ -293,6 +297,48 @@ def claims() -> tuple[Claim, ...]:
     )
 
 
+def example_1_costs() -> dict:
+    """Example 1's printed optimal costs (4.9) and what the truncation argument says of them.
+
+    For weights with ``p <= q`` componentwise the optimal cost of (4.8.30) is non-decreasing
+    in the horizon: the first ``N`` steps of an optimal ``N + 1`` plan are a plan of horizon
+    ``N`` whose cost drops the (nonnegative) terms of steps ``N + 1`` and replaces the state
+    term ``q |s_N - s_f|`` by ``p |s_N - s_f| <= q |s_N - s_f|``.  ``monotone_violated``:
+    the printed costs fall with ``N``, so the thesis' weights have ``p > q`` somewhere.
+    """
+    from uavtraj.reproduce.ch4_milp import EX1_THESIS, EX1_WEIGHTS
+
+    c120 = EX1_THESIS[("one box", 120)]["cost"]
+    c130 = EX1_THESIS[("one box", 130)]["cost"]
+    return {"c120": c120, "c130": c130, "monotone_violated": c130 < c120, "weights": EX1_WEIGHTS}
+
+
+def _example_1_verdict() -> Verdict:
+    """4.9: the printed costs are not optima of (4.8.30) with the all-ones weights; which weights are."""
+    e = example_1_costs()
+    w = e["weights"]
+    detail = (
+        "Example 1 (4.9) prints the optimal costs 3,013,492.086 at N = 120 and 2,691,453.035 at N = 130 of the same "
+        "one-box problem, but not the weights q, r, p of (4.8.30). For p <= q componentwise the optimum cannot fall "
+        "as N grows: the first N steps of an optimal N + 1 plan are a plan of horizon N that drops nonnegative terms "
+        "and weighs its last state by p instead of q. The printed cost falls by "
+        f"{e['c120'] - e['c130']:,.3f}, so the weights are not the all-ones of Tables 4.1-4.2: the final state weighs "
+        f"more than the others. The weights q = {w['q']}, r = {w['r']}, p = {w['p']} (positions only, the final "
+        "position weighted 100) reproduce all three printed costs and the speed at the goal, 203.4341 m/s, to a "
+        "relative 1e-8 (ex-4.9, solved to a zero gap).")
+    if not e["monotone_violated"]:
+        return Verdict("4.9 (Example 1, costs)", "mismatch", detail + " The printed costs do not fall with N, so the "
+                       "argument does not apply.", topic="ch4_milp")
+    return Verdict(
+        "4.9 (Example 1, costs)", "convention",
+        detail + " Consequence: the thesis' remark that the states in the cost make the path below the box cheaper "
+        "cannot hold either way: the problem is mirror-symmetric about y = 14 km (ex-4.9, forced-side rows).",
+        printed=r"\hat J = \sum_{i=1}^{N-1} q^T |s_i - s_f| + \sum_{i=0}^{N-1} r^T |u_i| + p^T |s_N - s_f|,\ "
+                r"q, r, p\ 	ext{not printed}:\ J_{120} = 3013492.086 > J_{130} = 2691453.035",
+        derived=r"q = (1, 1, 0, 0),\ r = (1, 1),\ p = (100, 100, 0, 0)",
+        topic="ch4_milp")
+
+
 def example_2_basin() -> dict:
     """The 1-norm basin Example 2's UAVs descend into (4.11), in km: floor, pass, depth, look-ahead.
 
@@ -355,5 +401,5 @@ def _example_2_verdict() -> Verdict:
 
 
 def check():
-    """Verdicts of chapter 4's formulation, and the basin that holds Example 2's UAVs (4.11)."""
-    return verdicts(claims()) + [_example_2_verdict()]
+    """Verdicts of chapter 4's formulation, Example 1's weights (4.9) and the basin of Example 2 (4.11)."""
+    return verdicts(claims()) + [_example_1_verdict(), _example_2_verdict()]

@@ -9,7 +9,7 @@ mirror-symmetric and nearly symmetric scenes) and a requested gap, and checks wh
 certificate claims:
 
 * the statuses agree (infeasible for both, or an optimum for both; a search stopped by its
-  deterministic node limit reports ``"time_limit"``);
+  deterministic node limit reports ``"node_limit"``);
 * the reported bound never exceeds the proven optimum;
 * the reported gap is computed from the bound and covers the incumbent's true excess
   ``(cost - optimum) / |cost|``; ``"optimal"`` means within the requested gap;
@@ -76,7 +76,7 @@ def _oracle(pb: TrajectoryProblem) -> tuple[str, float]:
 
 
 #: deterministic work limits of the search (node problems: the default search, the first version, which
-#: builds every node problem anew); a search a limit stops is checked as "time_limit" with its bound
+#: builds every node problem anew); a search a limit stops is checked as "node_limit" with its bound
 NODE_LIMIT = {True: 200, False: 60}
 
 
@@ -90,7 +90,7 @@ def _check(pb: TrajectoryProblem, gap: float, persistent: bool) -> str:
         assert ref_status == "infeasible"
         return "infeasible"
     out = solve_disjunctive(pb, opts, persistent=persistent)
-    if out.status == "time_limit":  # stopped by the node limit: the bound must still be true
+    if out.status == "node_limit":  # stopped by the node limit: the bound must still be true
         assert out.nodes >= NODE_LIMIT[persistent] and out.bound <= opt + NUM_REL * abs(opt) + NUM_ABS, (out.bound, opt)
         if out.x is None:
             return out.status

@@ -105,6 +105,13 @@ def test_a_gap_reports_the_bound_of_the_nodes_it_closed():
     assert (out.objective - ref.objective) / out.objective <= out.gap + 1e-9
 
 
+def test_highs_node_limit_is_its_own_status_and_a_clock_is_optional():
+    pb, _ = _example_1(3, 40, 2.0)
+    out = pb.solve(SolverOptions(time_limit=None, node_limit=1, mip_rel_gap=0.0))
+    assert out.status == "node_limit"
+    assert pb.solve(SolverOptions(time_limit=None)).status == "optimal"
+
+
 def test_the_first_version_reports_the_bound_of_the_nodes_it_closed():
     pb, _ = _example_1(1, 40, 2.0)
     ref = solve_disjunctive(pb, SolverOptions(time_limit=300.0, mip_rel_gap=1e-7), persistent=False)
@@ -115,11 +122,11 @@ def test_the_first_version_reports_the_bound_of_the_nodes_it_closed():
 
 
 @pytest.mark.parametrize("persistent", [True, False])
-def test_a_node_limit_reports_time_limit_with_a_true_bound(persistent):
+def test_a_node_limit_reports_node_limit_with_a_true_bound(persistent):
     pb, _ = _example_1(3, 40, 2.0)
     ref = solve_disjunctive(pb, SolverOptions(time_limit=300.0, mip_rel_gap=1e-7))
     out = solve_disjunctive(pb, SolverOptions(time_limit=300.0, node_limit=3), persistent=persistent)
-    assert out.status == "time_limit" and out.nodes >= 3
+    assert out.status == "node_limit" and out.nodes >= 3
     assert out.bound <= ref.objective * (1 + 1e-9)
     if out.x is not None:
         assert out.gap == pytest.approx((out.objective - out.bound) / out.objective, rel=1e-12)
@@ -139,11 +146,11 @@ def test_nodes_closed_by_the_gap_are_opened_again_when_the_incumbent_no_longer_c
     assert cert.bound() == -90.0
     cert.offer(20.0, 20.0, np.ones(1))                       # now only nodes of value >= 20 - 40 are covered
     assert cert.reopen() == ["a", "b"] and cert.bound() == 20.0
-    out = cert.outcome(False, (), 0.0, 0, 0)
+    out = cert.outcome("", (), 0.0, 0, 0)
     assert out.status == "optimal" and out.bound == 20.0 and out.gap == 0.0
     cert.park(-5.0, "d")
-    out = cert.outcome(True, [10.0], 0.0, 0, 0)              # stopped with a node of value 10 open
-    assert out.status == "time_limit" and out.bound == -5.0 and out.gap == pytest.approx(1.25)
+    out = cert.outcome("node_limit", [10.0], 0.0, 0, 0)     # stopped with a node of value 10 open
+    assert out.status == "node_limit" and out.bound == -5.0 and out.gap == pytest.approx(1.25)
     # a relative gap <= 1: the threshold incumbent - tolerance never rises, nothing is opened again
     cert = _Certificate(SolverOptions(mip_rel_gap=0.1, mip_abs_gap=0.0))
     cert.offer(100.0, 100.0, np.zeros(1))

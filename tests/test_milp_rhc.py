@@ -39,7 +39,7 @@ def test_reaches_the_goal_round_a_box_and_records_every_step():
     res = plan_receding(sc, RhcConfig(**FAST))
     assert res.status == "reached" and res.reached[0]
     assert len(res.steps) == res.t.size - 1 and res.solve_times.size == len(res.steps)
-    assert set(res.step_status) <= {"optimal", "time_limit", "rescue"}
+    assert set(res.step_status) <= {"optimal", "node_limit", "time_limit", "rescue"}
     d = np.hypot(*(res.positions[0] - [10.0, 5.0]).T)
     assert d.min() > 1.0                      # never inside the SAM's range (the box encloses the circle)
     _check_dynamics(res)
@@ -56,12 +56,26 @@ def test_the_same_input_gives_the_same_plan():
     np.testing.assert_array_equal(a.positions, b.positions)
 
 
+def test_a_node_budget_is_a_deterministic_status_and_no_clock_is_set_by_default():
+    """A step the node budget stops uses its incumbent and says 'node_limit'; the presets set no wall clock."""
+    assert RhcConfig().time_limit is None and RhcConfig.table_4_1().time_limit is None
+    assert RhcConfig.table_4_2().time_limit is None
+    sc = _scenario(threats=((10.0, 5.0, 1.0), (6.0, 3.0, 0.8), (14.0, 7.0, 0.8)), n_vehicles=2)
+    cfg = RhcConfig(horizon=8, dt=2.0, n_speed=12, n_accel=12, node_limit=1, mip_rel_gap=0.0, gap_per_step=0.0,
+                    max_time=40.0)
+    a, b = plan_receding(sc, cfg), plan_receding(sc, cfg)
+    assert a.counts()["time_limit"] == 0 and a.counts()["node_limit"] > 0
+    assert {s.solver_status for s in a.steps if s.status == "node_limit"} == {"node_limit"}
+    np.testing.assert_array_equal(a.positions, b.positions)
+    assert [s.status for s in a.steps] == [s.status for s in b.steps]
+
+
 def test_a_tiny_time_limit_flies_the_safe_rescue_without_raising():
     """7.4: without a plan in time the UAV follows the rest of its previous plan, then loiters."""
     sc = _scenario()
     res = plan_receding(sc, RhcConfig(horizon=8, dt=2.0, time_limit=1e-4, max_time=60.0, n_speed=12, n_accel=12))
     c = res.counts()
-    assert c["rescue"] > 0 and c["rescue"] + c["optimal"] + c["time_limit"] == len(res.steps)
+    assert c["rescue"] > 0 and sum(c.values()) == len(res.steps)
     _check_dynamics(res)
     # the rescue loiter keeps the speed constant (rotation of the velocity under the zero-order hold)
     sp = res.speeds()[0]
@@ -116,7 +130,9 @@ def test_stall_stops_a_loitering_vehicle():
 
 @pytest.mark.parametrize("kw,field", [({"horizon": 0}, "horizon"), ({"dt": -1.0}, "dt"), ({"dt": 0.0}, "dt"),
                                       ({"boundaries": "round"}, "boundaries"), ({"collision": "maybe"}, "collision"),
-                                      ({"detection": -2.0}, "detection"), ({"time_limit": 0.0}, "time_limit")])
+                                      ({"detection": -2.0}, "detection"), ({"time_limit": 0.0}, "time_limit"),
+                                      ({"node_limit": 0}, "node_limit"), ({"node_limit": 2.5}, "node_limit"),
+                                      ({"method": "cplex"}, "method")])
 def test_bad_configuration_is_a_scenario_error(kw, field):
     with pytest.raises(ScenarioError) as e:
         RhcConfig(**kw)

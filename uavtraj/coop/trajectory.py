@@ -138,8 +138,9 @@ class TrajectoryConfig:
         Threat squares are the nominal range times this (4.11: ten percent larger).
     node_limit : int
         Branch-and-bound nodes per solve: the deterministic deadline :math:`\delta t`.
-    time_limit : float
-        Wall-clock backstop per solve [s].
+    time_limit : float or None
+        Wall-clock safety net per solve [s]; off by default (a solve it stops would
+        depend on the machine).
     mip_rel_gap : float
     """
 
@@ -158,7 +159,7 @@ class TrajectoryConfig:
     radar_beta: float = 6.0
     radar_margin: float = 1.1
     node_limit: int = 60
-    time_limit: float = 20.0
+    time_limit: float | None = None
     mip_rel_gap: float = 1e-2
 
     def __post_init__(self) -> None:

@@ -39,7 +39,7 @@ from ..errors import ScenarioError
 __all__ = ["SolverOptions", "SparseMilp", "SolveOutcome", "solve", "STATUSES"]
 
 #: Statuses of :class:`SolveOutcome`.
-STATUSES = ("optimal", "time_limit", "infeasible", "error")
+STATUSES = ("optimal", "node_limit", "time_limit", "infeasible", "error")
 
 
 @dataclass(frozen=True)
@@ -48,8 +48,10 @@ class SolverOptions:
 
     Parameters
     ----------
-    time_limit : float
-        Wall-clock limit of one solve [s] (HiGHS ``time_limit``).
+    time_limit : float or None
+        Wall-clock limit of one solve [s] (HiGHS ``time_limit``): a safety net, since a
+        solve it stops depends on the machine and its load (the status then says
+        ``"time_limit"``).  ``None``: no wall-clock limit (the registry's targets).
     mip_rel_gap : float
         Relative optimality gap at which branch and bound stops (``mip_rel_gap``).
     mip_abs_gap : float
@@ -60,7 +62,9 @@ class SolverOptions:
         HiGHS ``random_seed`` (with one thread and no time limit reached, a solve is
         deterministic).
     node_limit : int or None
-        Deterministic work limit (``mip_max_nodes``); ``None``: unlimited.
+        Deterministic work budget: branch-and-bound nodes (HiGHS ``mip_max_nodes``; the
+        node LPs of :mod:`uavtraj.milp.disjunctive`).  A solve it stops has status
+        ``"node_limit"`` and is the same on every machine.  ``None``: unlimited.
     presolve : bool
         HiGHS presolve on/off.
     restart : bool
@@ -68,7 +72,7 @@ class SolverOptions:
         problems solved many times.
     """
 
-    time_limit: float = 60.0
+    time_limit: float | None = 60.0
     mip_rel_gap: float = 1e-4
     mip_abs_gap: float = 1e-6
     threads: int = 1
@@ -78,8 +82,9 @@ class SolverOptions:
     restart: bool = True
 
     def __post_init__(self) -> None:
-        if not (self.time_limit > 0 and np.isfinite(self.time_limit)):
-            raise ScenarioError(f"must be a positive finite number of seconds, got {self.time_limit}", "time_limit")
+        if self.time_limit is not None and not (self.time_limit > 0 and np.isfinite(self.time_limit)):
+            raise ScenarioError(f"must be a positive finite number of seconds or None, got {self.time_limit}",
+                                "time_limit")
         if not self.mip_rel_gap >= 0:
             raise ScenarioError(f"must be >= 0, got {self.mip_rel_gap}", "mip_rel_gap")
         if not self.mip_abs_gap >= 0:
@@ -143,8 +148,9 @@ class SolveOutcome:
     Attributes
     ----------
     status : str
-        ``"optimal"`` (within ``mip_rel_gap``), ``"time_limit"`` (limit reached; see
-        ``has_solution``), ``"infeasible"``, ``"error"``.
+        ``"optimal"`` (within ``mip_rel_gap``), ``"node_limit"`` (the node budget ended
+        it; see ``has_solution``), ``"time_limit"`` (the wall-clock limit ended it),
+        ``"infeasible"``, ``"error"``.
     x : ndarray or None
         Best solution found (None when there is none).
     objective : float
@@ -206,6 +212,13 @@ def _new_highs():
     return h
 
 
+def remaining(options: SolverOptions, t0: float) -> float:
+    """Seconds left of ``options.time_limit`` since ``t0`` (``perf_counter``); ``inf`` without a limit."""
+    if options.time_limit is None:
+        return float("inf")
+    return float(options.time_limit) - (time.perf_counter() - t0)
+
+
 def _gap(objective: float, bound: float) -> float:
     """Relative gap ``(objective - bound) / max(|objective|, 1e-9)`` (>= 0; nan without an objective)."""
     if not np.isfinite(objective):
@@ -238,7 +251,8 @@ def solve(model: SparseMilp, options: SolverOptions = SolverOptions(), *,
     try:
         h = _new_highs()
         h.setOptionValue("threads", int(options.threads))
-        h.setOptionValue("time_limit", float(options.time_limit))
+        if options.time_limit is not None:
+            h.setOptionValue("time_limit", float(options.time_limit))
         h.setOptionValue("mip_rel_gap", float(options.mip_rel_gap))
         h.setOptionValue("mip_abs_gap", float(options.mip_abs_gap))
         h.setOptionValue("random_seed", int(options.random_seed))
@@ -273,7 +287,9 @@ def solve(model: SparseMilp, options: SolverOptions = SolverOptions(), *,
         x = np.array(h.getSolution().col_value, dtype=float) if has_sol else None
         if ms == K.kOptimal:
             status = "optimal"
-        elif ms in (K.kTimeLimit, K.kIterationLimit, K.kSolutionLimit, K.kInterrupt):
+        elif ms in (K.kIterationLimit, K.kSolutionLimit):     # mip_max_nodes: a deterministic budget
+            status = "node_limit"
+        elif ms in (K.kTimeLimit, K.kInterrupt):
             status = "time_limit"
         elif ms in (K.kInfeasible, K.kUnboundedOrInfeasible):
             status, x = "infeasible", None

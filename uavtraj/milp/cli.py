@@ -34,7 +34,8 @@ def _cmd_rhc(args: argparse.Namespace) -> int:
     out = _out_path(args.output)
     sc = load_scenario(args.scenario)
     kw = {k: v for k, v in (("horizon", args.horizon), ("dt", args.dt), ("boundaries", args.boundaries),
-                            ("time_limit", args.time_limit), ("max_time", args.max_time),
+                            ("time_limit", args.time_limit), ("node_limit", args.node_limit),
+                            ("max_time", args.max_time),
                             ("cost_to_go", args.cost_to_go)) if v is not None}
     preset = {"table-4.1": RhcConfig.table_4_1, "table-4.2": RhcConfig.table_4_2}[args.preset]
     cfg = preset(**kw)
@@ -46,7 +47,8 @@ def _cmd_rhc(args: argparse.Namespace) -> int:
     c = res.counts()
     st = res.solve_times
     print(f"wrote {out}: {res.status}, {len(res.steps)} steps, solve time max {st.max():.3f} s, "
-          f"total {st.sum():.1f} s; steps optimal {c['optimal']}, time limit {c['time_limit']}, rescue {c['rescue']}")
+          f"total {st.sum():.1f} s; steps optimal {c['optimal']}, node limit {c['node_limit']}, time limit {c['time_limit']}, "
+          f"rescue {c['rescue']}")
     return 0 if bool(res.reached.all()) else 1
 
 
@@ -58,8 +60,8 @@ def _cmd_fixed(args: argparse.Namespace) -> int:
 
     out = _out_path(args.output)
     sc = load_scenario(args.scenario)
-    cfg = FixedHorizonConfig(N=args.N, dt=args.dt, time_limit=args.time_limit, boxes=args.boxes,
-                             method=args.method)
+    cfg = FixedHorizonConfig(N=args.N, dt=args.dt, time_limit=args.time_limit, node_limit=args.node_limit,
+                             boxes=args.boxes, method=args.method)
     pl = plan_fixed_horizon(sc, cfg)
     blob = {"format": "uavtraj-milp-fixed/1", "status": pl.status, "cost": None if not np.isfinite(pl.cost) else pl.cost,
             "bound": None if not np.isfinite(pl.bound) else pl.bound, "solve_time": pl.solve_time,
@@ -88,7 +90,9 @@ def add_parser(sub) -> None:
     r.add_argument("--dt", type=Num(float, 0, 600, lo_open=True, unit="[s]"), default=None, help="step [s]")
     r.add_argument("--boundaries", choices=["fixed", "dynamic", "none"], default=None)
     r.add_argument("--time-limit", type=Num(float, 0, 86400, lo_open=True, unit="[s]"), default=None,
-                   help="per-step solver limit [s]")
+                   help="per-step wall-clock safety net [s] (default none: the result then depends on no clock)")
+    r.add_argument("--node-limit", type=Num(int, 1, 10**9), default=None,
+                   help="per-step branch-and-bound node budget (deterministic; default: the preset's)")
     r.add_argument("--max-time", type=Num(float, 0, 1e6, lo_open=True, unit="[s]"), default=None,
                    help="simulated time limit [s]")
     r.add_argument("--cost-to-go", choices=["none", "visibility"], default=None,
@@ -102,7 +106,9 @@ def add_parser(sub) -> None:
     f.add_argument("-N", type=Num(int, 1, 2000), required=True, help="steps")
     f.add_argument("--dt", type=Num(float, 0, 600, lo_open=True, unit="[s]"), default=1.0, help="step [s]")
     f.add_argument("--time-limit", type=Num(float, 0, 86400, lo_open=True, unit="[s]"), default=600.0,
-                   help="solver limit [s]")
+                   help="wall-clock safety net of the solve [s]")
+    f.add_argument("--node-limit", type=Num(int, 1, 10**9), default=None,
+                   help="branch-and-bound node budget (deterministic; default none)")
     f.add_argument("--boxes", choices=["hard", "radius", "printed"], default="hard")
     f.add_argument("--method", choices=["disjunctive", "highs"], default="disjunctive")
     f.set_defaults(func=_cmd_fixed)

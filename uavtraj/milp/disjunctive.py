@@ -25,8 +25,8 @@ incumbent no longer covers are opened again (with ``mip_rel_gap <= 1`` there are
 ``incumbent - max(mip_rel_gap |incumbent|, mip_abs_gap)`` never rises as the incumbent
 improves), so ``"optimal"`` means
 ``incumbent - bound <= max(mip_rel_gap |incumbent|, mip_abs_gap)`` with ``bound`` a proven
-lower bound; a time or node limit reports ``"time_limit"`` with the bound of the nodes
-left.
+lower bound; the node budget reports ``"node_limit"`` and the wall-clock limit
+``"time_limit"``, each with the bound of the nodes left.
 
 Integer columns of the base model itself (the waypoint visits of 4.7) stay integer, so
 the nodes are then small MILPs.  They are solved to a zero gap and the node's value used
@@ -81,7 +81,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from ._highs import SolveOutcome, SolverOptions, SparseMilp, solve
+from ._highs import SolveOutcome, SolverOptions, SparseMilp, remaining, solve
 
 __all__ = ["solve_disjunctive", "DisjunctiveOutcome", "mirror"]
 
@@ -94,7 +94,8 @@ class DisjunctiveOutcome:
     ----------
     status : str
         ``"optimal"`` (``objective - bound <= max(mip_rel_gap |objective|, mip_abs_gap)``,
-        proved), ``"time_limit"`` (a time or node limit stopped the search), ``"infeasible"``.
+        proved), ``"node_limit"`` (the node budget stopped the search), ``"time_limit"``
+        (the wall-clock limit did), ``"error"`` (a node LP failed), ``"infeasible"``.
     x : ndarray or None
         Base-column values of the incumbent.
     objective : float
@@ -177,21 +178,34 @@ class _Certificate:
             vals.append(self.parked[0][0])
         return float(min(vals))
 
-    def outcome(self, stopped: bool, open_bounds, elapsed: float, nodes: int, lps: int,
+    def outcome(self, stopped: str, open_bounds, elapsed: float, nodes: int, lps: int,
                 message: str = "") -> DisjunctiveOutcome:
-        """The outcome: ``stopped`` when a time or node limit ended the search with ``open_bounds`` left."""
+        """The outcome: ``stopped`` ("" when the search ran out of nodes, else the status of what
+        ended it: ``"node_limit"``, ``"time_limit"``, ``"error"``) with ``open_bounds`` left."""
         if self.x is None:
             if not stopped:
                 return DisjunctiveOutcome("infeasible", None, np.nan, np.inf, np.nan, elapsed, nodes, lps, message)
-            return DisjunctiveOutcome("time_limit", None, np.nan, self.bound(open_bounds), np.nan, elapsed, nodes, lps,
-                                      "time limit before an incumbent" + ("; " + message if message else ""))
+            return DisjunctiveOutcome(stopped, None, np.nan, self.bound(open_bounds), np.nan, elapsed, nodes, lps,
+                                      f"{stopped} before an incumbent" + ("; " + message if message else ""))
         lb = self.bound(open_bounds if stopped else ())
         gap = max(self.incumbent - lb, 0.0) / max(abs(self.incumbent), 1e-9)
-        status = "time_limit" if stopped else "optimal"
+        status = stopped or "optimal"
         if status == "optimal" and not self.incumbent - lb <= self.tolerance():
-            status = "time_limit"          # only integer node problems closed within HiGHS' tolerances can leave this
+            status = "error"               # only integer node problems closed within HiGHS' tolerances can leave this
             message = "the gap is not proved within the tolerance" + ("; " + message if message else "")
         return DisjunctiveOutcome(status, self.x, self.incumbent, lb, float(gap), elapsed, nodes, lps, message)
+
+
+def _limit(options: SolverOptions, t0: float, nodes: int) -> str:
+    """The limit that ends the search before another node ("" if none): the node budget first."""
+    if options.node_limit and nodes >= options.node_limit:
+        return "node_limit"
+    return "time_limit" if remaining(options, t0) <= 0 else ""
+
+
+def _lp_failed(options: SolverOptions, t0: float) -> str:
+    """Status of a search ended by a node problem without an answer: the clock, or an error."""
+    return "time_limit" if remaining(options, t0) <= 0 else "error"
 
 
 def _solve_rebuild(problem, options: SolverOptions = SolverOptions(), *, start: np.ndarray | None = None,
@@ -271,10 +285,10 @@ def _solve_rebuild(problem, options: SolverOptions = SolverOptions(), *, start: 
                               np.concatenate([base.ub, np.ones(nm)]), A, np.concatenate([base.rl, np.full(R, -np.inf)]),
                               np.concatenate([base.ru, rhs]), np.concatenate([base.integer, np.zeros(nm, bool)]),
                               base.offset)
-        remaining = options.time_limit - (time.perf_counter() - t0)
-        if remaining <= 0:
+        secs = remaining(options, t0)
+        if secs <= 0:
             return np.nan, np.nan, None
-        out: SolveOutcome = solve(milp, SolverOptions(time_limit=max(remaining, 1e-3), mip_rel_gap=0.0, mip_abs_gap=0.0,
+        out: SolveOutcome = solve(milp, SolverOptions(time_limit=None if secs == np.inf else max(secs, 1e-3), mip_rel_gap=0.0, mip_abs_gap=0.0,
                                                       threads=options.threads, random_seed=options.random_seed,
                                                       presolve=options.presolve))
         if out.status != "optimal" or out.x is None:
@@ -326,7 +340,7 @@ def _solve_rebuild(problem, options: SolverOptions = SolverOptions(), *, start: 
     heap: list[tuple] = []
     counter = 0
     nodes = 0
-    stopped = False
+    stopped = ""
     left: list[float] = []                  # values of the nodes taken but not finished when a limit stops
 
     def open_bounds() -> list[float]:
@@ -334,8 +348,8 @@ def _solve_rebuild(problem, options: SolverOptions = SolverOptions(), *, start: 
 
     while True:
         while stack or heap:
-            if time.perf_counter() - t0 >= options.time_limit or (options.node_limit and nodes >= options.node_limit):
-                stopped = True
+            stopped = _limit(options, t0, nodes)
+            if stopped:
                 break
             if stack and not np.isfinite(cert.incumbent) and nodes < plunge:
                 bound, depth, forced = stack.pop()
@@ -354,7 +368,7 @@ def _solve_rebuild(problem, options: SolverOptions = SolverOptions(), *, start: 
             nodes += 1
             if x is None:
                 if np.isnan(value):             # time limit or solver error inside the node problem
-                    stopped = True
+                    stopped = _lp_failed(options, t0)
                     left = [bound]
                     break
                 continue
@@ -604,7 +618,7 @@ class _NodeLp:
         self._set(new - self.forced, True)
         self.forced = new
         h, K = self.h, self.hs.HighsModelStatus
-        h.setOptionValue("time_limit", float(max(time_limit, 1e-3)))
+        h.setOptionValue("time_limit", float(max(time_limit, 1e-3)) if np.isfinite(time_limit) else np.inf)
         if basis is not None:
             h.setBasis(basis)
         t = time.perf_counter()
@@ -965,11 +979,11 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
 
     def node_lp(forced: tuple, basis=None) -> tuple[float, float, np.ndarray | None]:
         nonlocal lps
-        remaining = options.time_limit - (time.perf_counter() - t0)
-        if remaining <= 0:
+        secs = remaining(options, t0)
+        if secs <= 0:
             return np.nan, np.nan, None
         lps += 1
-        return lp.solve(forced, remaining, basis)
+        return lp.solve(forced, secs, basis)
 
     def worst(x: np.ndarray, forced_groups: set, poss=None) -> tuple[int, int, float]:
         """(family, group, violation) of the free group to branch on, or (-1, -1, 0).
@@ -1084,7 +1098,7 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
     heap: list[tuple] = []
     counter = 0
     nodes = 0
-    stopped = False
+    stopped = ""
     left: list[float] = []                  # values of the nodes taken but not finished when a limit stops
 
     def open_bounds() -> list[float]:
@@ -1106,8 +1120,8 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
 
     while True:
         while (stack or heap) and not stopped:
-            if time.perf_counter() - t0 >= options.time_limit or (options.node_limit and nodes >= options.node_limit):
-                stopped = True
+            stopped = _limit(options, t0, nodes)
+            if stopped:
                 break
             if stack and not np.isfinite(cert.incumbent) and nodes < plunge:
                 bound, depth, forced, plo, phi, basis, pre = stack.pop()
@@ -1126,7 +1140,7 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
                 value, cost, x = node_lp(forced, basis if keep_basis else None)
                 nodes += 1
                 if x is None and np.isnan(value):
-                    stopped = True
+                    stopped = _lp_failed(options, t0)
                     left = [bound]
                     break
                 fg = classify(value, cost, x, forced, plo, phi, depth)
@@ -1158,7 +1172,7 @@ def solve_disjunctive(problem, options: SolverOptions = SolverOptions(), *, star
                 nodes += 1
                 fresh = False
                 if cx is None and np.isnan(cvalue):
-                    stopped = True
+                    stopped = _lp_failed(options, t0)
                     left = [value]                  # the parent's value bounds every child
                     break
                 cfg = classify(cvalue, ccost, cx, ch[0], ch[1], ch[2], depth + 1)

@@ -95,8 +95,12 @@ class FixedHorizonConfig:
         Branch and bound over the disjunctions (default) or HiGHS' MILP solver.
     bigm : "tight" or float
         Big-M of the HiGHS formulation: per row from the geometry, or one constant.
-    time_limit : float
-        [s].
+    time_limit : float or None
+        Wall-clock safety net of one solve [s]; a solve it stops has status
+        ``"time_limit"`` and depends on the machine.  ``None``: none (the registry).
+    node_limit : int or None
+        Deterministic budget of one solve: branch-and-bound nodes (status ``"node_limit"``
+        when it stops the solve; the same on every machine).  ``None``: unlimited.
     mip_rel_gap : float
     reach_tol : float
         A vehicle reached its goal when a step comes within this distance [km].
@@ -120,7 +124,8 @@ class FixedHorizonConfig:
     terminal: bool = False
     method: str = "disjunctive"
     bigm: Any = "tight"
-    time_limit: float = 600.0
+    time_limit: float | None = 600.0
+    node_limit: int | None = None
     mip_rel_gap: float = 1e-4
     reach_tol: float = 1e-3
 
@@ -129,8 +134,13 @@ class FixedHorizonConfig:
             raise ScenarioError(f"the horizon must be a positive integer number of steps, got {self.N!r}", "N")
         for name in ("dt", "time_limit", "box_scale", "reach_tol"):
             v = getattr(self, name)
+            if v is None and name == "time_limit":
+                continue
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
                 raise ScenarioError(f"must be a positive finite number, got {v!r}", name)
+        if self.node_limit is not None and (not isinstance(self.node_limit, (int, np.integer))
+                                            or isinstance(self.node_limit, bool) or self.node_limit < 1):
+            raise ScenarioError(f"must be a positive integer or None, got {self.node_limit!r}", "node_limit")
         if self.boxes not in _BOX_FORMS:
             raise ScenarioError(f"must be one of {_BOX_FORMS}, got {self.boxes!r}", "boxes")
         if self.collision not in ("hard", "soft", "off"):
@@ -294,7 +304,8 @@ def plan_fixed_horizon(scenario: Scenario, config: FixedHorizonConfig = FixedHor
     guess = None
     if start is not None and start.positions is not None and start.positions.shape[1] == config.N + 1:
         guess = pb.evaluate(np.concatenate([1000.0 * start.positions, start.velocities], axis=-1))
-    sol = pb.solve(SolverOptions(time_limit=config.time_limit, mip_rel_gap=config.mip_rel_gap),
+    sol = pb.solve(SolverOptions(time_limit=config.time_limit, mip_rel_gap=config.mip_rel_gap,
+                                 node_limit=config.node_limit),
                    method=config.method, bigm=config.bigm, start=guess)
     goal = np.array([scenario.vehicles[i].goal[:2] for i in idx])
     return _plan(sol, pb, config, goal)
@@ -353,7 +364,8 @@ def minimum_horizon(scenario: Scenario, config: FixedHorizonConfig = FixedHorizo
             return status_of[N] == "feasible"
         pb = _problem(scenario, config, idx, N=N, feasibility=True, rects=rects, mission=None)
         s = time.perf_counter()
-        sol = pb.solve(SolverOptions(time_limit=config.time_limit, mip_rel_gap=0.0), method=config.method,
+        sol = pb.solve(SolverOptions(time_limit=config.time_limit, mip_rel_gap=0.0, node_limit=config.node_limit),
+                       method=config.method,
                        bigm=config.bigm)
         st = "feasible" if sol.feasible else ("infeasible" if sol.status == "infeasible" else sol.status)
         trials.append({"N": N, "status": st, "time": time.perf_counter() - s})
@@ -384,14 +396,16 @@ def minimum_horizon(scenario: Scenario, config: FixedHorizonConfig = FixedHorizo
     return MinimumHorizon(hi, trials, bool(proven), time.perf_counter() - t0)
 
 
-def compare_formulations(scenario: Scenario, N: int, *, dt: float = 1.0, time_limit: float = 120.0,
-                         omegas: Sequence[float] = (8e5, 8e11)) -> list[dict]:
+def compare_formulations(scenario: Scenario, N: int, *, dt: float = 1.0, time_limit: float | None = 120.0,
+                         node_limit: int | None = None, omegas: Sequence[float] = (8e5, 8e11)) -> list[dict]:
     """Solve one fixed-horizon problem with each formulation and report time, cost and box penetration.
 
     Formulations: the disjunctive branch and bound (no big-M); HiGHS on the big-M MILP with
     per-row constants from the geometry and reachable-state bounds (``"tight"``); HiGHS on
     the thesis' formulation — free states and one constant ``Omega`` for every row — with
     presolve on and off (presolve's bound propagation tightens the constants itself).
+    ``time_limit`` [s] (wall clock, a safety net) and ``node_limit`` (deterministic) bound
+    each solve.
 
     Returns
     -------
@@ -405,7 +419,7 @@ def compare_formulations(scenario: Scenario, N: int, *, dt: float = 1.0, time_li
     runs += [("highs", float(om), pre) for om in omegas for pre in (True, False)]
     out = []
     for method, bigm, presolve in runs:
-        cfg = FixedHorizonConfig(N=N, dt=dt, time_limit=time_limit, method=method, bigm=bigm)
+        cfg = FixedHorizonConfig(N=N, dt=dt, time_limit=time_limit, node_limit=node_limit, method=method, bigm=bigm)
         vs = [scenario.vehicles[i] for i in idx]
         s0 = np.stack([_initial_state(v) for v in vs])
         goal = np.array([[1000.0 * v.goal[0], 1000.0 * v.goal[1]] for v in vs])
@@ -413,7 +427,8 @@ def compare_formulations(scenario: Scenario, N: int, *, dt: float = 1.0, time_li
                                [turn_accel_limit(v) for v in vs], n_speed=cfg.n_speed, n_accel=cfg.n_accel,
                                state_bounds=bigm == "tight")
         pb.add(C.boxes(pb.layout, rects))
-        sol = pb.solve(SolverOptions(time_limit=time_limit, presolve=presolve), method=method, bigm=bigm)
+        sol = pb.solve(SolverOptions(time_limit=time_limit, node_limit=node_limit, presolve=presolve), method=method,
+                       bigm=bigm)
         pen = 0.0
         if sol.states is not None:
             P = sol.states[:, 1:, :2].reshape(-1, 2)

@@ -38,7 +38,7 @@ import numpy as np
 
 from ..errors import ScenarioError
 from . import constraints as C
-from ._highs import SolveOutcome, SolverOptions, SparseMilp, solve
+from ._highs import SolveOutcome, SolverOptions, SparseMilp, remaining, solve
 from .model import Disjunction, MilpBuilder
 
 __all__ = ["TrajectoryProblem", "ProblemSolution"]
@@ -289,11 +289,11 @@ class TrajectoryProblem:
                 xg[: self.n_base] = guess[: self.n_base]
                 parts = [bd.start(xg) for bd in built]
                 warm = (np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts]))
-            remaining = options.time_limit - (time.perf_counter() - t0)
-            if remaining <= 1e-4:
+            secs = remaining(options, t0)
+            if secs <= 1e-4:
                 out = SolveOutcome("time_limit", message="no time left for another round")
                 break
-            out = solve(milp, replace(options, time_limit=max(remaining, 1e-3)), start=warm)
+            out = solve(milp, replace(options, time_limit=None if secs == np.inf else max(secs, 1e-3)), start=warm)
             solver_time += out.time
             nodes += out.nodes
             if out.x is None or not lazy:

@@ -33,7 +33,7 @@ Examples
 >>> from uavtraj.scenario import Scenario, Area, Threat, Vehicle
 >>> sc = Scenario(Area(0, 20, 0, 10), (Threat((10.0, 5.0, 0.0), 1.0),),
 ...               (Vehicle((1.0, 5.2, 0.0), (19.0, 5.0, 0.0), speed=200.0),))
->>> res = plan_receding(sc, RhcConfig(horizon=10, dt=2.0, time_limit=5.0))
+>>> res = plan_receding(sc, RhcConfig(horizon=10, dt=2.0, node_limit=200))
 >>> bool(res.reached[0]), res.status
 (True, 'reached')
 >>> bool(np.all(np.hypot(*(res.positions[0, :, :2] - [10.0, 5.0]).T) > 1.0))   # kept out of the box
@@ -58,12 +58,14 @@ from .problem import TrajectoryProblem
 __all__ = ["RhcConfig", "StepRecord", "RhcResult", "RecedingHorizonPlanner", "plan_receding", "turn_accel_limit",
            "STEP_STATUSES"]
 
-#: Per-step outcomes: solved to the gap, incumbent at the time limit, or rescue (previous plan).
-STEP_STATUSES = ("optimal", "time_limit", "rescue")
+#: Per-step outcomes: solved to the gap; incumbent when the node budget (deterministic) or the
+#: wall-clock safety net stopped the solve; or rescue (previous plan, no plan found).
+STEP_STATUSES = ("optimal", "node_limit", "time_limit", "rescue")
 
 _BOUNDARIES = ("fixed", "dynamic", "none")
 _COST_TO_GO = ("none", "visibility")
 _COLLISION = ("soft", "hard", "off")
+_METHODS = ("highs", "disjunctive")
 
 
 @dataclass(frozen=True)
@@ -102,8 +104,10 @@ class RhcConfig:
     collision : {"soft", "hard", "off"}
     d_col : (float, float)
         Collision distances ``d_x, d_y`` [km] (1000 m in Tables 4.1-4.2).
-    time_limit : float
-        Wall-clock limit of one step's solve [s] (1.5 s in 4.12).
+    time_limit : float or None
+        Wall-clock limit of one step's solve [s]: a safety net for real-time use, off by
+        default.  A step it stops is marked ``"time_limit"`` and depends on the machine's
+        load, so the registry's targets never set it.
     mip_rel_gap : float
         Relative optimality gap of each step's MILP.
     gap_per_step : float
@@ -113,7 +117,12 @@ class RhcConfig:
         defined and, near the goal where the minimum speed binds, an order of magnitude
         cheaper than closing the gap to 1e-4.
     node_limit : int or None
-        Deterministic branch-and-bound node limit per solve.
+        Deterministic work budget of one step: branch-and-bound nodes per HiGHS solve
+        (``mip_max_nodes``, per lazy round) or node LPs of the disjunctive search.  A step
+        it stops uses its incumbent and is marked ``"node_limit"``; the same on every
+        machine.  ``None``: unlimited.
+    method : {"highs", "disjunctive"}
+        Solver of each step (see :meth:`~uavtraj.milp.problem.TrajectoryProblem.solve`).
     lazy : bool
         Enforce binary families lazily (exact; see :mod:`uavtraj.milp.problem`).
     warm_start : bool
@@ -167,10 +176,11 @@ class RhcConfig:
     beta: float = 6.0
     collision: str = "soft"
     d_col: tuple = (1.0, 1.0)
-    time_limit: float = 1.5
+    time_limit: float | None = None
     mip_rel_gap: float = 1e-4
     gap_per_step: float = 100.0
     node_limit: int | None = None
+    method: str = "highs"
     lazy: bool = True
     warm_start: bool = True
     max_time: float | None = None
@@ -183,7 +193,13 @@ class RhcConfig:
         if not isinstance(self.horizon, (int, np.integer)) or self.horizon < 1:
             raise ScenarioError(f"must be a positive integer number of steps, got {self.horizon!r}", "horizon")
         _positive(self.dt, "dt", "[s]")
-        _positive(self.time_limit, "time_limit", "[s]")
+        if self.time_limit is not None:
+            _positive(self.time_limit, "time_limit", "[s]")
+        if self.node_limit is not None and (not isinstance(self.node_limit, (int, np.integer))
+                                            or isinstance(self.node_limit, bool) or self.node_limit < 1):
+            raise ScenarioError(f"must be a positive integer or None, got {self.node_limit!r}", "node_limit")
+        if self.method not in _METHODS:
+            raise ScenarioError(f"must be one of {_METHODS}, got {self.method!r}", "method")
         _positive(self.box_scale, "box_scale", "")
         _positive(self.dynamic_scale, "dynamic_scale", "")
         if self.boundaries not in _BOUNDARIES:
@@ -217,15 +233,15 @@ class RhcConfig:
     def table_4_1(cls, **kw: Any) -> "RhcConfig":
         """Example 2 (4.11, Table 4.1): T = 10 x 1 s, N_C = 20, soft boxes +10 %, w = 1e10."""
         base = dict(horizon=10, dt=1.0, boundaries="fixed", soft=True, box_scale=1.1, n_speed=20, n_accel=20,
-                    w_obs=1e10, w_col=1e10, collision="soft", d_col=(1.0, 1.0), time_limit=1.5)
+                    w_obs=1e10, w_col=1e10, collision="soft", d_col=(1.0, 1.0))
         base.update(kw)
         return cls(**base)
 
     @classmethod
     def table_4_2(cls, **kw: Any) -> "RhcConfig":
-        """Dynamic boundaries (4.12, Table 4.2): T = 5 x 1 s, N_C = 30, w1 = 3d, w2 = 6d, 1.5 s per step."""
+        """Dynamic boundaries (4.12, Table 4.2): T = 5 x 1 s, N_C = 30, w1 = 3d, w2 = 6d (no wall-clock limit)."""
         base = dict(horizon=5, dt=1.0, boundaries="dynamic", dynamic_scale=1.0, detection="horizon", n_speed=30,
-                    n_accel=30, alpha=3.0, beta=6.0, w_col=1e10, collision="soft", d_col=(1.0, 1.0), time_limit=1.5)
+                    n_accel=30, alpha=3.0, beta=6.0, w_col=1e10, collision="soft", d_col=(1.0, 1.0))
         base.update(kw)
         return cls(**base)
 
@@ -262,9 +278,9 @@ class StepRecord:
     t : float
         Time at which the step's plan starts [s].
     status : str
-        ``"optimal"``, ``"time_limit"`` (incumbent used) or ``"rescue"``.
+        ``"optimal"``, ``"node_limit"`` or ``"time_limit"`` (incumbent used) or ``"rescue"``.
     solver_status : str
-        Status of the MILP (``optimal``, ``time_limit``, ``infeasible``, ``error``).
+        Status of the MILP (``optimal``, ``node_limit``, ``time_limit``, ``infeasible``, ``error``).
     solve_time : float
         Wall-clock time of the step, model building included [s].
     solver_time : float
@@ -667,10 +683,10 @@ class RecedingHorizonPlanner:
         start = pb.evaluate(guess) if guess is not None else None
         opts = SolverOptions(time_limit=cfg.time_limit, mip_rel_gap=cfg.mip_rel_gap,
                              mip_abs_gap=cfg.gap_per_step * cfg.horizon, node_limit=cfg.node_limit, restart=False)
-        sol = pb.solve(opts, lazy=cfg.lazy, start=start)
+        sol = pb.solve(opts, method=cfg.method, lazy=cfg.lazy, start=start)
         NV = self.state.shape[0]
-        if sol.feasible:
-            status = "optimal" if sol.status == "optimal" else "time_limit"
+        if sol.feasible and sol.status in STEP_STATUSES:
+            status = sol.status
             states = np.zeros((NV, N + 1, 4))
             inputs = np.zeros((NV, N, 2))
             states[act], inputs[act] = sol.states, sol.inputs

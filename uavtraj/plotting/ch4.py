@@ -292,7 +292,7 @@ def fig_4_14(result: Any = None, ax: Any = None):
     st = np.asarray(d["solve_time"])
     t = np.asarray(d["step_t"])
     ax.semilogy(t, np.maximum(st, 1e-4), lw=0.6, color="tab:blue", label="our step time")
-    ax.axhline(float(d["time_limit"]), color="tab:red", ls=":", lw=0.8, label="time limit")
+    ax.axhline(float(d["step_dt"]), color="tab:red", ls=":", lw=0.8, label="one step of flight (real time)")
     resc = np.asarray(d["rescue"]).astype(bool)
     if resc.any():
         ax.plot(t[resc], np.maximum(st[resc], 1e-4), "x", color="tab:red", ms=4, label="rescue")
@@ -355,7 +355,8 @@ def fig_4_18(result: Any = None, ax: Any = None):
     fig, axes = _two_panels(ax, (6.4, 4.6))
     k = np.arange(1, np.asarray(d["peak_time"]).size + 1)
     axes[0].bar(k, np.asarray(d["peak_time"]), color="tab:blue")
-    axes[0].axhline(float(d["time_limit"]), color="tab:red", ls=":", lw=0.8)
+    axes[0].axhline(float(d["time_limit"]), color="tab:red", ls=":", lw=0.8, label="thesis' real-time limit")
+    axes[0].legend(fontsize=7)
     axes[0].set_ylabel("peak step time [s]")
     axes[1].bar(k, np.asarray(d["total_time"]), color="tab:orange")
     axes[1].set_ylabel("total computation [s]")

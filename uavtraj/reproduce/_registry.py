@@ -66,6 +66,7 @@ __all__ = [
     "PROFILES",
     "STATUSES",
     "check_status",
+    "is_timing",
     "current_profile",
     "cache_dir",
     "code_fingerprint",
@@ -77,6 +78,28 @@ from .._env import PROFILES  # noqa: E402  (re-exported)
 STATUSES = ("reproduced", "improved", "erratum", "approximate", "differs")
 #: Longest cause accepted [characters]: one line on the status page.
 CAUSE_MAX = 320
+#: Columns that hold computation times [s] (or ratios of them): the only values of a row that may
+#: change from run to run or machine to machine.  Every other column is a fact of the
+#: computation: no wall-clock limit can change it (see :func:`is_timing`).
+TIMING_COLUMNS = frozenset({"solve_time", "elapsed", "wall_time", "search_time", "peak_step_time", "speedup",
+                            "total_time_median", "total_time_max", "time_s", "seconds"})
+_TIMING_PREFIXES = ("compute_", "step_time_", "solve_time_", "time_per_")
+
+
+def is_timing(column: str) -> bool:
+    """Whether a row column holds a computation time (or a ratio of times), not a result.
+
+    Parameters
+    ----------
+    column : str
+        A row key; ``NAME_thesis`` is the printed value of ``NAME``, a timing when ``NAME`` is.
+
+    Returns
+    -------
+    bool
+    """
+    name = column[: -len("_thesis")] if column.endswith("_thesis") else column
+    return name in TIMING_COLUMNS or name.startswith(_TIMING_PREFIXES)
 
 
 def check_status(status: str, cause: str, notes: Iterable[str] = ()) -> None:

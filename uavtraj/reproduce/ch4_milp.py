@@ -29,6 +29,18 @@ EX1_THESIS = {
     ("three boxes", 155): {"cost": 2953218.281, "solve_time": 652.2340, "reached": True},
 }
 EX1_NMIN_THESIS = {"one box": 130, "three boxes": 155}
+#: Weights of Example 1's cost (4.8.30), which the thesis does not print: the running cost on the
+#: positions only, the final position weighted 100, the inputs 1.  With them the three printed
+#: costs and the speed at the goal are reproduced to a relative 1e-8 (the rows); with the
+#: all-ones weights of Tables 4.1-4.2 the optimum rises with N, which the printed costs do not
+#: (derivation verdict "4.9 (Example 1, costs)").
+EX1_WEIGHTS = {"q": (1.0, 1.0, 0.0, 0.0), "r": (1.0, 1.0), "p": (100.0, 100.0, 0.0, 0.0)}
+#: Relative gap of Example 1's plans: 0, so that a cost is the optimum the thesis' digits can be
+#: checked against.
+EX1_GAP = 0.0
+#: Node budget of every Example 1 solve (no wall-clock limit, so the rows are the same on every
+#: machine); far above what any of them needs, so a solve that reaches it says ``node_limit``.
+EX1_NODE_LIMIT = 200_000
 
 #: Printed values of Example 2 (4.11): flight time [s] and computation until arrival [s].
 EX2_THESIS = {"UAV1": (1286.0, 27844.0), "UAV2": (1216.0, 27595.0), "UAV3": (856.0, 6386.3)}
@@ -36,13 +48,16 @@ EX2_MAX_STEP_THESIS = 5473.0
 EX2_COST_THESIS = 1.1899e13
 #: Example 2 is flown for this long [s]: the thesis' slowest UAV (UAV1) took 1286 s.
 EX2_MAX_TIME = 1500.0
-#: Per-step limit [s] of UAV1 flown alone (ex-4.11), meant to let every step reach its gap (the
-#: thesis' CPLEX had no limit); the target's rows count the steps that did (``optimal_steps``).
-EX2_ALONE_TIME_LIMIT = 20.0
+#: Work budget of one step of Example 2's three-UAV runs (ex-4.11): branch-and-bound nodes of
+#: each lazy round's HiGHS solve, in place of a real-time limit, so that the rows are the same on
+#: every machine and under any load.  UAV1 flown alone has no budget: every step reaches its gap.
+EX2_NODE_LIMIT = 20
 
-#: 4.12: success rate of the 100 random scenarios and the per-step limit [s].
+#: 4.12: success rate of the 100 random scenarios and the thesis' per-step limit [s] (CPLEX, real time).
 EX12_SUCCESS_THESIS = 0.99
 EX12_TIME_LIMIT = 1.5
+#: 4.12: our per-step work budget instead (branch-and-bound nodes per HiGHS solve; deterministic).
+EX12_NODE_LIMIT = 20
 #: 4.12: simulated time a random scenario may take to arrive [s].  The thesis prints no limit and
 #: lets a UAV loiter "in order to find a safe path" (its scenario 24); 4000 s is 1.8 times the
 #: straight 226 km at the minimum speed of 100 m/s.
@@ -94,10 +109,10 @@ def _side(P: np.ndarray) -> str:
 def _ex1_task(task: tuple) -> dict:
     kind, boxes, N, dt, extra, limit = task
     sc = example_1(boxes)
-    cfg = FixedHorizonConfig(N=N, dt=dt, time_limit=limit)
+    cfg = FixedHorizonConfig(N=N, dt=dt, time_limit=None, node_limit=limit, mip_rel_gap=EX1_GAP, **EX1_WEIGHTS)
     if kind == "formulations":
         return {"kind": kind, "boxes": boxes, "N": N, "dt": dt,
-                "runs": compare_formulations(sc, N, dt=dt, time_limit=limit)}
+                "runs": compare_formulations(sc, N, dt=dt, time_limit=None, node_limit=limit)}
     if kind == "plan":
         rects = threat_rects(sc)
         if extra in ("below", "above"):   # block the other side: force the side
@@ -125,13 +140,13 @@ def ex_4_9(profile: str) -> Result:
     quick = profile == "quick"
     dt = 2.0 if quick else 1.0
     n = (lambda N: int(round(N / dt)))
-    long = 900.0
-    tasks = [("plan", 1, n(120), dt, None, long), ("plan", 1, n(130), dt, None, long),
-             ("search", 1, n(130), dt, None, long)]
+    nodes = EX1_NODE_LIMIT
+    tasks = [("plan", 1, n(120), dt, None, nodes), ("plan", 1, n(130), dt, None, nodes),
+             ("search", 1, n(130), dt, None, nodes)]
     if not quick:
-        tasks = [("plan", 3, n(155), dt, None, long), ("search", 3, n(155), dt, None, long)] + tasks + \
-                [("plan", 1, n(130), dt, "below", long), ("plan", 1, n(130), dt, "above", long),
-                 ("formulations", 1, 60, 2.0, None, 120.0)]
+        tasks = [("plan", 3, n(155), dt, None, nodes), ("search", 3, n(155), dt, None, nodes)] + tasks + \
+                [("plan", 1, n(130), dt, "below", nodes), ("plan", 1, n(130), dt, "above", nodes),
+                 ("formulations", 1, 60, 2.0, None, nodes)]
     res = _pmap(_ex1_task, tasks, _workers() if not quick else 1)
     rows: list[dict[str, Any]] = []
     data: dict[str, Any] = {"v_max": 300.0, "a_max": 10.0}
@@ -176,32 +191,38 @@ def ex_4_9(profile: str) -> Result:
         else:
             rows.append({"case": case, "dt": dt, "N_min": r["N_min"], "N_min_thesis": EX1_NMIN_THESIS[case],
                          "proven": r["proven"], "solve_time": r["search_time"],
-                         "trials": "; ".join(f"N={t['N']}: {t['status']} ({t['time']:.2f} s)" for t in r["trials"])})
+                         "trials": "; ".join(f"N={t['N']}: {t['status']}" for t in r["trials"])})
     notes = [
-        "Costs are eq. 4.8.30 in the thesis' units (metres, m/s, m/s^2) with q = r = p = 1 and the goal at rest as "
-        "s_f; the thesis prints neither s_f nor the polygon order for Example 1 (we use N_C = 20 of Table 4.1), so the "
-        "costs are of the same size but not equal.",
-        "Solve times are measured on this (shared, 2-core) machine by the exact disjunctive branch and bound with HiGHS "
-        "LPs; the thesis times are AMPL/CPLEX on a 2.66 GHz PC.",
+        "Costs are eq. 4.8.30 in the thesis' units (metres, m/s^2) with weights the thesis does not print for "
+        "Example 1: q = (1, 1, 0, 0) (positions only, no velocities), r = (1, 1) and p = (100, 100, 0, 0) (the final "
+        "position weighted 100), N_C = 20 as in Table 4.1. With them the three printed costs (3,013,492.086; "
+        "2,691,453.035; 2,953,218.281) and the speed at the goal (203.4341 m/s) are reproduced to a relative 1e-8, "
+        "the LP tolerances of two solvers. With the all-ones weights of Tables 4.1-4.2 they are not: for p <= q "
+        "componentwise the optimum cannot fall as N grows (cut an N+1 plan at step N), while the printed cost falls "
+        "from N = 120 to 130 (derivation verdict '4.9 (Example 1, costs)').",
+        "Each plan is solved to a zero relative gap by the exact disjunctive branch and bound with HiGHS LPs, within a "
+        f"budget of {EX1_NODE_LIMIT:,} nodes and no wall-clock limit; status 'optimal' means the gap was proved.",
         "N_min is the smallest horizon whose final position can be fixed at the goal, found by bisection with "
         "feasibility MILPs; 'proven' means N_min - 1 was proven infeasible. The thesis increased N by hand and reports "
-        "the first horizon that reached (130, 155); ours are the exact minima of the same constraints.",
-        "'reached' means a step of the cost-optimal plan comes within 1 m of the goal. The cost (4.8.30) does not "
-        "ask for the goal to be reached, only approached: at N = 130 the optimum passes through it at step 129, at "
-        "N = 155 (three boxes) it stops about 1 km short although the goal can be reached exactly from N = 154 on "
-        "(the N_min row); the thesis' criterion for 'reached' is not printed.",
+        "the first horizon whose plan reached (130, 155); ours are the exact minima of the same constraints, so every "
+        "row with N >= N_min reaches and every row below it does not.",
+        "'reached' means a step of the cost-optimal plan comes within 1 m of the goal; with the final position "
+        "weighted 100 the optimal plans at N = 130 and 155 end exactly on it.",
         "Example 1 is mirror-symmetric about y = 14 km (start, goal, boxes, polygons and cost), so passing above and "
         "below cost exactly the same: the thesis' explanation that the states in the cost make 'below' cheaper does not "
         "hold. The forced-side rows solve both and show equal costs; which side an unforced solve takes is a tie "
         "broken by the solver.",
+        "The formulation rows compare the solvers on one box at N = 60 x 2 s with the all-ones weights of Table 4.1; "
+        "each solve has the same node budget and no wall-clock limit.",
     ]
     if quick:
         notes.insert(0, "Quick profile: one box only, with 2 s steps (N halved) instead of 1 s, so the rows only "
                         "approximate the thesis; the three-box case (figs. 4.5-4.7) is solved in the full profile.")
     cost_rows = [r for r in rows if r.get("cost_thesis") and r.get("cost") is not None]
     dev = max((abs(r["cost"] / r["cost_thesis"] - 1.0) for r in cost_rows), default=float("nan"))
-    cause = (f"costs within {100 * dev:.1f} % of the printed ones: the thesis prints neither the target state s_f "
-             "nor the polygon order of Example 1 (we use the goal at rest and N_C = 20)"
+    cause = (f"costs within a relative {dev:.1e} of the printed ones with the weights q = (1, 1, 0, 0), r = (1, 1), "
+             "p = (100, 100, 0, 0), which the thesis does not print for Example 1 (inferred: they reproduce all three "
+             "printed costs and the speed at the goal)"
              + ("; quick profile: 2 s steps" if quick else ""))
     return Result("ex-4.9", "Example 1: fixed-horizon MILP around one and three boxes (4.9, figs. 4.1-4.7)", rows,
                   notes=notes, status="approximate", cause=cause, data=data)
@@ -268,6 +289,7 @@ def _ex2_rows(sc: Any, res: RhcResult, variant: str, suffix: str, basins: list[A
                  "compute_time": total, "compute_time_thesis": 27844.0,
                  "flight_time": flight, "flight_time_thesis": 1286.0, "compute_per_flight_second": total / flight,
                  "compute_per_flight_second_thesis": 27844.0 / 1286.0,
+                 "optimal_steps": res.counts()["optimal"], "node_limit_steps": res.counts()["node_limit"],
                  "rescue_steps": res.counts()["rescue"], "time_limit_steps": res.counts()["time_limit"],
                  "min_pair_distance_km": float(np.nanmin(D)), "min_pair_distance_flying_km": _min_flying(res),
                  "max_penetration_km": max(s.violation for s in res.steps)})
@@ -410,8 +432,8 @@ def _alone_row(sc: Any, res: RhcResult, rects: np.ndarray) -> dict[str, Any]:
             "reached": bool(res.reached[0]), "flight_time": float(res.flight_time[0]),
             "final_distance_km": float(np.hypot(*(res.positions[0, -1] - goal))),
             **_basin_columns(end),
-            "steps": len(res.steps), "optimal_steps": c["optimal"], "time_limit_steps": c["time_limit"],
-            "rescue_steps": c["rescue"], "step_time_max": float(res.solve_times.max()),
+            "steps": len(res.steps), "optimal_steps": c["optimal"], "node_limit_steps": c["node_limit"],
+            "time_limit_steps": c["time_limit"], "rescue_steps": c["rescue"], "step_time_max": float(res.solve_times.max()),
             "compute_time": float(res.solve_times.sum()),
             "start_phi_km": float(np.abs(np.asarray(v.start[:2]) - goal).sum()),
             "basin_entry_time": float(res.t[inside[0]]) if inside.size else None,
@@ -432,14 +454,14 @@ def _compute_until(res: RhcResult, k: int) -> float:
 def ex_4_11(profile: str) -> Result:
     quick = profile == "quick"
     if quick:
-        cfg = RhcConfig.table_4_1(dt=2.0, horizon=5, max_time=400.0, time_limit=0.2, stall_time=None)
+        cfg = RhcConfig.table_4_1(dt=2.0, horizon=5, max_time=400.0, node_limit=EX2_NODE_LIMIT, stall_time=None)
     else:   # 1500 s: the thesis' slowest UAV took 1286 s
-        cfg = RhcConfig.table_4_1(max_time=EX2_MAX_TIME, time_limit=0.5, stall_time=None)
+        cfg = RhcConfig.table_4_1(max_time=EX2_MAX_TIME, node_limit=EX2_NODE_LIMIT, stall_time=None)
     sc = example_2()
     # beyond the thesis: the same run with the visibility-graph cost-to-go, long enough to arrive; and
     # UAV1 alone with the printed cost, every step given time to reach its gap (no other UAV, no rescue)
     ctg_cfg = replace(cfg, cost_to_go="visibility", max_time=EX2_MAX_TIME)
-    alone_cfg = replace(cfg, time_limit=EX2_ALONE_TIME_LIMIT)
+    alone_cfg = replace(cfg, node_limit=None)
     res, alone, ctg = _pmap(_ex2_task, [("fleet", cfg), ("alone", alone_cfg), ("fleet", ctg_cfg)], _workers())
     rects = threat_rects(sc, cfg.box_scale)
     look = max(v.v_max for v in sc.vehicles) * cfg.horizon * cfg.dt / 1000.0   # [km] a plan can fly
@@ -453,16 +475,18 @@ def ex_4_11(profile: str) -> Result:
     data.update({"centres": np.array([t.position[:2] for t in sc.threats]),
                  "ranges": np.array([t.range for t in sc.threats]), "goal": np.array(sc.vehicles[0].goal[:2]),
                  "box_scale": cfg.box_scale, "v_min": 100.0, "v_max": 300.0, "a_max": 10.0,
-                 "time_limit": cfg.time_limit, "d_col": cfg.d_col[0]})
+                 "step_dt": cfg.dt, "d_col": cfg.d_col[0]})
     notes = [
         "Table 4.1 parameters: horizon 10 x 1 s, N_C = 20, soft boxes (radius form 4.3.7) enlarged by 10 %, "
         "w_obs = w_col = 1e10, soft collision avoidance at 1 km, minimum speed 100 m/s with binaries; only the first "
         "input of each plan is applied. Every radar is known from the start.",
         f"Each step's MILP stops at a certified absolute gap of 100 cost units per horizon step (metres and m/s) or "
-        f"at {cfg.time_limit:g} s, so that a plan is ready within the {cfg.dt:g} s step (real time; the thesis had no "
-        "limit and one step took 5,473 s). A step that ends with an incumbent uses it ('time_limit'); one without an "
-        "acceptable plan flies the rest of the previous plan (7.4's safe rescue). The UAVs are flown for "
-        f"{cfg.max_time:g} s (the thesis' slowest took 1,286 s) and are never stopped for lack of progress.",
+        f"when a HiGHS solve has explored {cfg.node_limit} branch-and-bound nodes: a work budget in place of a "
+        "real-time limit, so that the run is the same on every machine and under any load (the thesis had no limit "
+        "and one step took 5,473 s). A step that ends with an incumbent at the budget uses it ('node_limit' in "
+        "node_limit_steps); one without an acceptable plan flies the rest of the previous plan (7.4's safe rescue). "
+        f"The UAVs are flown for {cfg.max_time:g} s (the thesis' slowest took 1,286 s) and are never stopped for lack "
+        "of progress.",
     ]
     status, cause = "approximate", ("every UAV arrives, the flight times are compared as behaviour: the thesis' "
                                     "trajectories are not printed as numbers")
@@ -490,12 +514,11 @@ def ex_4_11(profile: str) -> Result:
         a = rows[-1]
         if not a["reached"] and a["basin_entry_time"] is not None:
             notes.append(
-                f"Row 'UAV1 (alone)': UAV1 flown alone with the printed cost, each step given up to "
-                f"{alone_cfg.time_limit:g} s: {a['optimal_steps']} of {a['steps']} steps reached their gap (the "
-                f"longest took {a['step_time_max']:.2g} s; {a['rescue_steps']} rescues). It does not arrive within "
+                f"Row 'UAV1 (alone)': UAV1 flown alone with the printed cost and no budget: {a['optimal_steps']} of "
+                f"{a['steps']} steps reached their gap ({a['rescue_steps']} rescues). It does not arrive within "
                 f"{alone_cfg.max_time:g} s either: from t = {a['basin_entry_time']:.0f} s, when it enters the basin, "
                 f"its phi stays between {a['phi_min_in_basin_km']:.1f} and {a['phi_max_in_basin_km']:.1f} km. The "
-                "trap is not the time limit, the rescue or the other UAVs.")
+                "trap is not the budget, the rescue or the other UAVs.")
     arrived = _arrivals(sc, ctg)
     notes.append(
         "Beyond the thesis, rows '(cost-to-go)': the same planner with the terminal 1-norm aimed not at the goal but at "
@@ -517,9 +540,9 @@ def ex_4_11(profile: str) -> Result:
 
 
 def _dynamic_task(task: tuple) -> dict:
-    seed_index, seed, dt, max_time, limit, ctg = task
+    seed_index, seed, dt, max_time, nodes, ctg = task
     sc = random_scenarios("dynamic", seed_index + 1, seed)[seed_index]
-    cfg = RhcConfig.table_4_2(dt=dt, max_time=max_time, stall_time=None, time_limit=limit, cost_to_go=ctg)
+    cfg = RhcConfig.table_4_2(dt=dt, max_time=max_time, stall_time=None, node_limit=nodes, cost_to_go=ctg)
     res = plan_receding(sc, cfg)
     z = sc.vehicles[0].start[2]
     n = int(np.count_nonzero(res.active[0])) + 1
@@ -528,7 +551,8 @@ def _dynamic_task(task: tuple) -> dict:
     return {"reached": bool(res.reached[0]), "flight_time": float(res.flight_time[0]), "peak_time": float(st.max()),
             "total_time": float(st.sum()), "avg_risk": float(np.mean(risk)), "peak_risk": float(np.max(risk)),
             "path_length": float(res.path_length()[0]), "rescue": res.counts()["rescue"],
-            "time_limit_steps": res.counts()["time_limit"], "steps": len(res.steps),
+            "node_limit_steps": res.counts()["node_limit"], "time_limit_steps": res.counts()["time_limit"],
+            "steps": len(res.steps),
             "max_penetration": max(s.violation for s in res.steps)}
 
 
@@ -550,7 +574,8 @@ def _dynamic_summary(a: dict[str, np.ndarray]) -> dict[str, Any]:
     return {
         "success_rate": float(ok.mean()), "success_rate_thesis": EX12_SUCCESS_THESIS,
         "peak_step_time": float(a["peak_time"].max()), "peak_step_time_thesis": EX12_TIME_LIMIT,
-        "steps_over_limit": int(a["time_limit_steps"].sum()), "rescue_steps": int(a["rescue"].sum()),
+        "steps_over_limit": int(a["node_limit_steps"].sum() + a["time_limit_steps"].sum()),
+        "node_limit_steps": int(a["node_limit_steps"].sum()), "rescue_steps": int(a["rescue"].sum()),
         "total_time_median": float(np.median(a["total_time"])), "total_time_max": float(a["total_time"].max()),
         "avg_risk_median": float(np.median(a["avg_risk"])), "avg_risk_max": float(a["avg_risk"].max()),
         "avg_risk_max_thesis": 0.16,
@@ -578,14 +603,14 @@ def ex_4_12(profile: str) -> Result:
     quick = profile == "quick"
     n, dt = (5, 5.0) if quick else (100, 1.0)
     seed = 0
-    limit = 0.2 if quick else EX12_TIME_LIMIT
-    # three loitering UAVs make hard MILPs (rescue and time-limit steps, so the run depends on the machine's load):
-    # 2000 s, which is also what the cost-to-go needs
+    nodes = EX12_NODE_LIMIT
+    # three loitering UAVs make hard MILPs (node-budget and rescue steps): 2000 s, which is also what the
+    # cost-to-go needs
     mv_cfg = RhcConfig.table_4_2(dt=5.0, horizon=5, max_time=300.0 if quick else 2000.0, stall_time=None,
-                                 time_limit=limit)
+                                 node_limit=nodes)
     # the two three-UAV runs are the longest tasks: first into the pool, the random scenarios fill in around them
     tasks: list[tuple] = [("three", mv_cfg), ("three", replace(mv_cfg, cost_to_go="visibility"))]
-    tasks += [(i, seed, dt, EX12_MAX_TIME, limit, ctg) for ctg in ("none", "visibility") for i in range(n)]
+    tasks += [(i, seed, dt, EX12_MAX_TIME, nodes, ctg) for ctg in ("none", "visibility") for i in range(n)]
     t0 = time.perf_counter()
     mv, ctg, *res_all = _pmap(_ex12_task, tasks, _workers())
     wall = time.perf_counter() - t0
@@ -604,7 +629,9 @@ def ex_4_12(profile: str) -> Result:
     rows.append({"case": "three UAVs", "min_pair_distance_km": float(np.nanmin(D)),
                  "max_penetration_km": max(s.violation for s in mv.steps), "step_time_max": float(mv.solve_times.max()),
                  "compute_time": float(mv.solve_times.sum()), "flight_time": float(np.nanmax(mv.flight_time)),
-                 "rescue_steps": mv.counts()["rescue"], "time_limit_steps": mv.counts()["time_limit"]})
+                 "steps": len(mv.steps), "optimal_steps": mv.counts()["optimal"],
+                 "node_limit_steps": mv.counts()["node_limit"], "rescue_steps": mv.counts()["rescue"],
+                 "time_limit_steps": mv.counts()["time_limit"]})
     # beyond the thesis: the same with the visibility-graph cost-to-go
     for k, v in enumerate(sc.vehicles):
         rows.append({"case": f"three UAVs (cost-to-go), {v.name}", "variant": "cost-to-go",
@@ -614,7 +641,9 @@ def ex_4_12(profile: str) -> Result:
                  "min_pair_distance_flying_km": _min_flying(ctg),
                  "max_penetration_km": max(s.violation for s in ctg.steps), "step_time_max": float(ctg.solve_times.max()),
                  "compute_time": float(ctg.solve_times.sum()), "flight_time": float(np.nanmax(ctg.flight_time)),
-                 "rescue_steps": ctg.counts()["rescue"], "time_limit_steps": ctg.counts()["time_limit"]})
+                 "steps": len(ctg.steps), "optimal_steps": ctg.counts()["optimal"],
+                 "node_limit_steps": ctg.counts()["node_limit"], "rescue_steps": ctg.counts()["rescue"],
+                 "time_limit_steps": ctg.counts()["time_limit"]})
     data: dict[str, Any] = {k: v for k, v in arr.items()}
     data.update({f"ctg_{k}": v for k, v in ctg_arr.items()})
     data.update(_rhc_data(mv, prefix="mv_"))
@@ -623,7 +652,7 @@ def ex_4_12(profile: str) -> Result:
                  "goal": np.array(sc.vehicles[0].goal[:2]), "time_limit": EX12_TIME_LIMIT, "d_col": 1.0})
     notes = [
         "Table 4.2 parameters: horizon 5 x 1 s, N_C = 30, boxes aligned with the line of sight with rewards "
-        "w1 = 3d, w2 = 6d (d in metres), a SAM becomes known within v_max T of its range, 1.5 s per step. Scenarios "
+        "w1 = 3d, w2 = 6d (d in metres), a SAM becomes known within v_max T of its range. Scenarios "
         "from uavtraj.scenario.random_scenarios('dynamic', n, 0) (5-10 SAMs of 7 or 25 km in 200 x 200 km, start "
         "(20, 20), goal (180, 180)); the thesis' own random draws are not available, so the per-scenario numbers are "
         "a different sample of the same distribution.",
@@ -632,8 +661,10 @@ def ex_4_12(profile: str) -> Result:
         "wall (the thesis' scenario 24, 'it starts loitering in order to find a safe path') until the line of sight "
         "turns the boxes and the distance-scaled rewards let it slide past an edge. "
         f"{_long_loiters(arr)}",
-        "Steps that reach the 1.5 s limit use their incumbent, so those steps (and the run after them) depend on the "
-        "machine's speed; the rest is deterministic (one thread, fixed seed).",
+        f"The thesis gave CPLEX 1.5 s of real time per step; here each HiGHS solve stops after {nodes} "
+        "branch-and-bound nodes instead (or at a certified absolute gap of 100 cost units per horizon step), a work "
+        "budget that makes every run the same on every machine and under any load. A step that ends with an "
+        "incumbent at the budget uses it (node_limit_steps); one without a plan flies the safe rescue.",
         "Beyond the thesis, the rows marked cost-to-go fly the same scenarios with RhcConfig(cost_to_go='visibility'): "
         "the terminal 1-norm aims at the next corner of the shortest path round the known boxes instead of at the "
         "goal, so a wall the 5 s look-ahead cannot see round no longer needs a loiter to get past.",
@@ -648,8 +679,8 @@ def ex_4_12(profile: str) -> Result:
                  + mv_arrived + f" (flown for at most {mv_cfg.max_time:g} s). "
                  "The thesis shows them arriving (fig. 4.20) and says the dynamic boundaries remove the long loiters "
                  "of fixed boxes; its flight times for this run are not printed. Loitering three UAVs at minimum "
-                 f"speed make hard MILPs: {mv.counts()['time_limit']} steps used their incumbent at the "
-                 f"{mv_cfg.time_limit:g} s limit and {mv.counts()['rescue']} flew the safe rescue.")
+                 f"speed make hard MILPs: {mv.counts()['node_limit']} steps used their incumbent at the "
+                 f"{mv_cfg.node_limit}-node budget and {mv.counts()['rescue']} flew the safe rescue.")
     if not bool(np.all(mv.reached)):
         notes.append(_frozen_basin_note(sc, mv, mv_cfg))
     arrived = _arrivals(sc, ctg)
@@ -661,8 +692,8 @@ def ex_4_12(profile: str) -> Result:
     if close:
         notes.append("Three UAVs with dynamic boundaries: " + close[0].lower() + close[1:])
     if quick:
-        notes.insert(0, "Quick profile: 5 scenarios with 5 s steps and 0.2 s per step, three UAVs for 300 s only "
-                        "(the full profile: 100 scenarios, 1 s steps, 1.5 s per step).")
+        notes.insert(0, "Quick profile: 5 scenarios with 5 s steps, three UAVs for 300 s only "
+                        "(the full profile: 100 scenarios, 1 s steps).")
     rate = next((r["success_rate"] for r in rows if "success_rate" in r), float("nan"))
     cause = (f"success rate {100 * rate:.0f} % against the thesis' {100 * EX12_SUCCESS_THESIS:.0f} %, on seeded random "
              "scenarios of the 4.12 generator: the thesis' 100 scenarios are not printed")

@@ -68,10 +68,12 @@ def probabilistic_pa(scenario: Scenario, profile: str) -> Plan:
     return _local(plan_constrained(scenario, 0, strategy="PA", params=ConstrainedParams(threshold=0.08)))
 
 
-#: M4: the receding-horizon MILP with dynamic boundaries of 4.12 (Table 4.2: T = 5 x 1 s,
-#: 1.5 s per step); the quick profile steps 2 s.  As in the thesis (and ex-4.12) a UAV that
-#: loiters at a wall is not stopped for lack of progress: it flies until it arrives or 4000 s.
-_M4 = {"boundaries": "dynamic", "horizon": 5, "time_limit": 1.5, "max_time": 4000.0, "stall_time": None}
+#: M4: the receding-horizon MILP with dynamic boundaries of 4.12 (Table 4.2: T = 5 x 1 s; the
+#: thesis' 1.5 s of CPLEX per step replaced by a budget of 20 branch-and-bound nodes per HiGHS
+#: solve, so that a record is the same on every machine); the quick profile steps 2 s.  As in the
+#: thesis (and ex-4.12) a UAV that loiters at a wall is not stopped for lack of progress: it flies
+#: until it arrives or 4000 s.
+_M4 = {"boundaries": "dynamic", "horizon": 5, "node_limit": 20, "max_time": 4000.0, "stall_time": None}
 
 
 @register_method("M4", "MILP receding horizon", config=_M4, code=("uavtraj.milp",))
@@ -79,7 +81,7 @@ def milp_receding(scenario: Scenario, profile: str) -> Plan:
     """M4: receding-horizon MILP (4.10-4.12), one solve per waypoint; the first input is flown."""
     from ..milp.rhc import RhcConfig, plan_receding
 
-    cfg = RhcConfig.table_4_2(dt=2.0 if profile == "quick" else 1.0, time_limit=_M4["time_limit"],
+    cfg = RhcConfig.table_4_2(dt=2.0 if profile == "quick" else 1.0, node_limit=_M4["node_limit"],
                               max_time=_M4["max_time"], stall_time=_M4["stall_time"])
     res = plan_receding(scenario, cfg, vehicles=[0])
     n = int(np.count_nonzero(res.active[0])) + 1
@@ -95,7 +97,8 @@ def milp_receding(scenario: Scenario, profile: str) -> Plan:
         status = "max_time"
     counts = res.counts()
     return Plan(W, np.asarray(res.t[:n], dtype=float), st, status,
-                extra={"rescue": int(counts.get("rescue", 0)), "time_limit_steps": int(counts.get("time_limit", 0))})
+                extra={"rescue": int(counts.get("rescue", 0)), "node_limit_steps": int(counts.get("node_limit", 0)),
+                       "time_limit_steps": int(counts.get("time_limit", 0))})
 
 
 @register_method("M1", "Tuned Voronoi", config={**_GRAPH, "refine": True}, code=("uavtraj.graph",))
