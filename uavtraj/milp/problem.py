@@ -231,7 +231,8 @@ class TrajectoryProblem:
 
     # -- solving ----------------------------------------------------------------------
     def solve(self, options: SolverOptions = SolverOptions(), *, method: str = "highs", bigm: str | float = "tight",
-              lazy: bool = False, start: np.ndarray | None = None, max_rounds: int = 50) -> ProblemSolution:
+              lazy: bool = False, start: np.ndarray | None = None, max_rounds: int = 50,
+              plunge: int = 0) -> ProblemSolution:
         """Solve, enforcing the binary families all at once or lazily.
 
         Parameters
@@ -251,6 +252,10 @@ class TrajectoryProblem:
             Base-column values (states at least) of a guess: warm start for the
             binaries and, when lazy, the first active set.
         max_rounds : int
+        plunge : int
+            Disjunctive search only: nodes searched depth-first for a first incumbent
+            (:func:`~uavtraj.milp.disjunctive.solve_disjunctive`); the order of the search,
+            never its certificate.
         """
         t0 = time.perf_counter()
         if self.infeasible_bounds:
@@ -259,7 +264,7 @@ class TrajectoryProblem:
         if method == "disjunctive":
             from .disjunctive import solve_disjunctive
 
-            o = solve_disjunctive(self, options, start=start)
+            o = solve_disjunctive(self, options, start=start, plunge=plunge)
             x = o.x
             return ProblemSolution(o.status, x is not None, None if x is None else x[self.layout.s],
                                    None if x is None else x[self.layout.u], o.objective, o.bound,

@@ -56,7 +56,7 @@ from ._highs import SolverOptions
 from .problem import TrajectoryProblem
 
 __all__ = ["RhcConfig", "StepRecord", "RhcResult", "RecedingHorizonPlanner", "plan_receding", "turn_accel_limit",
-           "STEP_STATUSES"]
+           "STEP_STATUSES", "NODE_BUDGET"]
 
 #: Per-step outcomes: solved to the gap; incumbent when the node budget (deterministic) or the
 #: wall-clock safety net stopped the solve; or rescue (previous plan, no plan found).
@@ -66,6 +66,9 @@ _BOUNDARIES = ("fixed", "dynamic", "none")
 _COST_TO_GO = ("none", "visibility")
 _COLLISION = ("soft", "hard", "off")
 _METHODS = ("highs", "disjunctive")
+#: Work budget of one step of the presets: node LPs of the disjunctive search (a few milliseconds
+#: each on Example 2), the deterministic stand-in for the real-time limit of a step.
+NODE_BUDGET = 200
 
 
 @dataclass(frozen=True)
@@ -117,12 +120,16 @@ class RhcConfig:
         defined and, near the goal where the minimum speed binds, an order of magnitude
         cheaper than closing the gap to 1e-4.
     node_limit : int or None
-        Deterministic work budget of one step: branch-and-bound nodes per HiGHS solve
-        (``mip_max_nodes``, per lazy round) or node LPs of the disjunctive search.  A step
-        it stops uses its incumbent and is marked ``"node_limit"``; the same on every
-        machine.  ``None``: unlimited.
+        Deterministic work budget of one step: node LPs of the disjunctive search (the
+        presets: :data:`NODE_BUDGET`), or branch-and-bound nodes per HiGHS solve
+        (``mip_max_nodes``, per lazy round; HiGHS' root node is not bounded by it).  A step
+        it stops uses its incumbent and is marked ``"node_limit"``, or flies the rescue
+        without one; the same on every machine.  ``None`` (default): every step to its gap.
     method : {"highs", "disjunctive"}
-        Solver of each step (see :meth:`~uavtraj.milp.problem.TrajectoryProblem.solve`).
+        Solver of each step (see :meth:`~uavtraj.milp.problem.TrajectoryProblem.solve`):
+        HiGHS' branch and bound on the big-M model, lazily (default; fewest nodes, but its
+        root node has no deterministic bound), or the disjunctive search, whose work the
+        node budget bounds (the presets), diving for a first plan within the budget.
     lazy : bool
         Enforce binary families lazily (exact; see :mod:`uavtraj.milp.problem`).
     warm_start : bool
@@ -231,17 +238,27 @@ class RhcConfig:
 
     @classmethod
     def table_4_1(cls, **kw: Any) -> "RhcConfig":
-        """Example 2 (4.11, Table 4.1): T = 10 x 1 s, N_C = 20, soft boxes +10 %, w = 1e10."""
+        """Example 2 (4.11, Table 4.1): T = 10 x 1 s, N_C = 20, soft boxes +10 %, w = 1e10.
+
+        A step is the disjunctive search within :data:`NODE_BUDGET` node LPs: a plan in a
+        bounded amount of work, the same on every machine (in place of a real-time limit).
+        """
         base = dict(horizon=10, dt=1.0, boundaries="fixed", soft=True, box_scale=1.1, n_speed=20, n_accel=20,
-                    w_obs=1e10, w_col=1e10, collision="soft", d_col=(1.0, 1.0))
+                    w_obs=1e10, w_col=1e10, collision="soft", d_col=(1.0, 1.0), method="disjunctive",
+                    node_limit=NODE_BUDGET)
         base.update(kw)
         return cls(**base)
 
     @classmethod
     def table_4_2(cls, **kw: Any) -> "RhcConfig":
-        """Dynamic boundaries (4.12, Table 4.2): T = 5 x 1 s, N_C = 30, w1 = 3d, w2 = 6d (no wall-clock limit)."""
+        """Dynamic boundaries (4.12, Table 4.2): T = 5 x 1 s, N_C = 30, w1 = 3d, w2 = 6d.
+
+        The thesis' 1.5 s of CPLEX per step becomes the disjunctive search within
+        :data:`NODE_BUDGET` node LPs (deterministic).
+        """
         base = dict(horizon=5, dt=1.0, boundaries="dynamic", dynamic_scale=1.0, detection="horizon", n_speed=30,
-                    n_accel=30, alpha=3.0, beta=6.0, w_col=1e10, collision="soft", d_col=(1.0, 1.0))
+                    n_accel=30, alpha=3.0, beta=6.0, w_col=1e10, collision="soft", d_col=(1.0, 1.0),
+                    method="disjunctive", node_limit=NODE_BUDGET)
         base.update(kw)
         return cls(**base)
 
@@ -683,7 +700,8 @@ class RecedingHorizonPlanner:
         start = pb.evaluate(guess) if guess is not None else None
         opts = SolverOptions(time_limit=cfg.time_limit, mip_rel_gap=cfg.mip_rel_gap,
                              mip_abs_gap=cfg.gap_per_step * cfg.horizon, node_limit=cfg.node_limit, restart=False)
-        sol = pb.solve(opts, method=cfg.method, lazy=cfg.lazy, start=start)
+        # within a budget, dive for a plan first: a step without one flies the rescue
+        sol = pb.solve(opts, method=cfg.method, lazy=cfg.lazy, start=start, plunge=cfg.node_limit or 0)
         NV = self.state.shape[0]
         if sol.feasible and sol.status in STEP_STATUSES:
             status = sol.status

@@ -16,7 +16,7 @@ import numpy as np
 from ..milp.basin import one_norm_basin
 from ..milp.examples import example_1, example_2
 from ..milp.fixed import FixedHorizonConfig, compare_formulations, minimum_horizon, plan_fixed_horizon, threat_rects
-from ..milp.rhc import RhcConfig, RhcResult, plan_receding, turn_accel_limit
+from ..milp.rhc import NODE_BUDGET, RhcConfig, RhcResult, plan_receding, turn_accel_limit
 from ..plotting import ch4 as plots
 from ..risk import overall_risk
 from ..scenario import random_scenarios
@@ -48,16 +48,17 @@ EX2_MAX_STEP_THESIS = 5473.0
 EX2_COST_THESIS = 1.1899e13
 #: Example 2 is flown for this long [s]: the thesis' slowest UAV (UAV1) took 1286 s.
 EX2_MAX_TIME = 1500.0
-#: Work budget of one step of Example 2's three-UAV runs (ex-4.11): branch-and-bound nodes of
-#: each lazy round's HiGHS solve, in place of a real-time limit, so that the rows are the same on
-#: every machine and under any load.  UAV1 flown alone has no budget: every step reaches its gap.
-EX2_NODE_LIMIT = 20
+#: Work budget of one step of Example 2's three-UAV runs (ex-4.11): node LPs of the disjunctive
+#: search (RhcConfig's default), in place of a real-time limit, so that the rows are the same on
+#: every machine and under any load.  UAV1 flown alone has no budget: HiGHS solves every step to
+#: its gap.
+EX2_NODE_LIMIT = NODE_BUDGET
 
 #: 4.12: success rate of the 100 random scenarios and the thesis' per-step limit [s] (CPLEX, real time).
 EX12_SUCCESS_THESIS = 0.99
 EX12_TIME_LIMIT = 1.5
-#: 4.12: our per-step work budget instead (branch-and-bound nodes per HiGHS solve; deterministic).
-EX12_NODE_LIMIT = 20
+#: 4.12: our per-step work budget instead (node LPs of the disjunctive search; deterministic).
+EX12_NODE_LIMIT = NODE_BUDGET
 #: 4.12: simulated time a random scenario may take to arrive [s].  The thesis prints no limit and
 #: lets a UAV loiter "in order to find a safe path" (its scenario 24); 4000 s is 1.8 times the
 #: straight 226 km at the minimum speed of 100 m/s.
@@ -461,7 +462,7 @@ def ex_4_11(profile: str) -> Result:
     # beyond the thesis: the same run with the visibility-graph cost-to-go, long enough to arrive; and
     # UAV1 alone with the printed cost, every step given time to reach its gap (no other UAV, no rescue)
     ctg_cfg = replace(cfg, cost_to_go="visibility", max_time=EX2_MAX_TIME)
-    alone_cfg = replace(cfg, node_limit=None)
+    alone_cfg = replace(cfg, node_limit=None, method="highs")
     res, alone, ctg = _pmap(_ex2_task, [("fleet", cfg), ("alone", alone_cfg), ("fleet", ctg_cfg)], _workers())
     rects = threat_rects(sc, cfg.box_scale)
     look = max(v.v_max for v in sc.vehicles) * cfg.horizon * cfg.dt / 1000.0   # [km] a plan can fly
@@ -480,8 +481,8 @@ def ex_4_11(profile: str) -> Result:
         "Table 4.1 parameters: horizon 10 x 1 s, N_C = 20, soft boxes (radius form 4.3.7) enlarged by 10 %, "
         "w_obs = w_col = 1e10, soft collision avoidance at 1 km, minimum speed 100 m/s with binaries; only the first "
         "input of each plan is applied. Every radar is known from the start.",
-        f"Each step's MILP stops at a certified absolute gap of 100 cost units per horizon step (metres and m/s) or "
-        f"when a HiGHS solve has explored {cfg.node_limit} branch-and-bound nodes: a work budget in place of a "
+        f"Each step's MILP (the disjunctive branch and bound) stops at a certified absolute gap of 100 cost units "
+        f"per horizon step (metres and m/s) or after {cfg.node_limit} node LPs: a work budget in place of a "
         "real-time limit, so that the run is the same on every machine and under any load (the thesis had no limit "
         "and one step took 5,473 s). A step that ends with an incumbent at the budget uses it ('node_limit' in "
         "node_limit_steps); one without an acceptable plan flies the rest of the previous plan (7.4's safe rescue). "
@@ -514,7 +515,8 @@ def ex_4_11(profile: str) -> Result:
         a = rows[-1]
         if not a["reached"] and a["basin_entry_time"] is not None:
             notes.append(
-                f"Row 'UAV1 (alone)': UAV1 flown alone with the printed cost and no budget: {a['optimal_steps']} of "
+                f"Row 'UAV1 (alone)': UAV1 flown alone with the printed cost, each step solved by HiGHS to its gap with "
+                f"no budget: {a['optimal_steps']} of "
                 f"{a['steps']} steps reached their gap ({a['rescue_steps']} rescues). It does not arrive within "
                 f"{alone_cfg.max_time:g} s either: from t = {a['basin_entry_time']:.0f} s, when it enters the basin, "
                 f"its phi stays between {a['phi_min_in_basin_km']:.1f} and {a['phi_max_in_basin_km']:.1f} km. The "
@@ -661,8 +663,8 @@ def ex_4_12(profile: str) -> Result:
         "wall (the thesis' scenario 24, 'it starts loitering in order to find a safe path') until the line of sight "
         "turns the boxes and the distance-scaled rewards let it slide past an edge. "
         f"{_long_loiters(arr)}",
-        f"The thesis gave CPLEX 1.5 s of real time per step; here each HiGHS solve stops after {nodes} "
-        "branch-and-bound nodes instead (or at a certified absolute gap of 100 cost units per horizon step), a work "
+        f"The thesis gave CPLEX 1.5 s of real time per step; here each step's disjunctive branch and bound stops "
+        f"after {nodes} node LPs instead (or at a certified absolute gap of 100 cost units per horizon step), a work "
         "budget that makes every run the same on every machine and under any load. A step that ends with an "
         "incumbent at the budget uses it (node_limit_steps); one without a plan flies the safe rescue.",
         "Beyond the thesis, the rows marked cost-to-go fly the same scenarios with RhcConfig(cost_to_go='visibility'): "

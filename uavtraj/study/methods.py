@@ -69,11 +69,12 @@ def probabilistic_pa(scenario: Scenario, profile: str) -> Plan:
 
 
 #: M4: the receding-horizon MILP with dynamic boundaries of 4.12 (Table 4.2: T = 5 x 1 s; the
-#: thesis' 1.5 s of CPLEX per step replaced by a budget of 20 branch-and-bound nodes per HiGHS
-#: solve, so that a record is the same on every machine); the quick profile steps 2 s.  As in the
+#: thesis' 1.5 s of CPLEX per step replaced by the planner's default budget of node LPs of the
+#: disjunctive search, so that a record is the same on every machine); the quick profile steps 2 s.  As in the
 #: thesis (and ex-4.12) a UAV that loiters at a wall is not stopped for lack of progress: it flies
 #: until it arrives or 4000 s.
-_M4 = {"boundaries": "dynamic", "horizon": 5, "node_limit": 20, "max_time": 4000.0, "stall_time": None}
+_M4 = {"boundaries": "dynamic", "horizon": 5, "method": "disjunctive", "node_limit": 200, "max_time": 4000.0,
+       "stall_time": None}
 
 
 @register_method("M4", "MILP receding horizon", config=_M4, code=("uavtraj.milp",))
@@ -82,7 +83,7 @@ def milp_receding(scenario: Scenario, profile: str) -> Plan:
     from ..milp.rhc import RhcConfig, plan_receding
 
     cfg = RhcConfig.table_4_2(dt=2.0 if profile == "quick" else 1.0, node_limit=_M4["node_limit"],
-                              max_time=_M4["max_time"], stall_time=_M4["stall_time"])
+                              method=_M4["method"], max_time=_M4["max_time"], stall_time=_M4["stall_time"])
     res = plan_receding(scenario, cfg, vehicles=[0])
     n = int(np.count_nonzero(res.active[0])) + 1
     n = min(n, res.positions.shape[1])
