@@ -4,8 +4,8 @@
   reaches the goal; a certified optimum of the thesis' own model (1 s steps) is not above
   the printed cost of a plan of that model, beyond the printed digits and the LP
   tolerances (a relative 1e-8).
-* ex-4.11, ex-4.12: a UAV reached exactly when it has a finite flight time, and a run's
-  step counts add up to its steps.
+* ex-4.11, ex-4.12: a UAV that reached ended within the arrival radius, flight times are
+  finite, and a run's step counts add up to its steps.
 """
 
 from __future__ import annotations
@@ -19,6 +19,9 @@ from uavtraj.milp.examples import example_1
 from uavtraj.milp.fixed import FixedHorizonConfig, plan_fixed_horizon
 from uavtraj.reproduce.ch4_milp import EX1_THESIS, EX1_WEIGHTS
 
+#: Largest arrival radius of the receding-horizon targets [km]: max(v_max dt, v_min^2 / a_max) with
+#: 300 m/s, 5 s steps (ex-4.12's three UAVs).
+ARRIVE_MAX = 1.5
 #: Relative excess of a certified optimum over a printed cost that two LP solvers' tolerances allow.
 LP_TOL = 1e-8
 
@@ -44,10 +47,11 @@ def rhc_contradictions(rows: list[dict]) -> list[str]:
     """Rows of a receding-horizon target that contradict each other (empty when consistent)."""
     out = []
     for r in rows:
-        if "reached" in r and "flight_time" in r:
-            finite = r["flight_time"] is not None and math.isfinite(r["flight_time"])
-            if bool(r["reached"]) != finite:
-                out.append(f"{r.get('vehicle', r.get('case'))}: reached {r['reached']}, flight time {r['flight_time']}")
+        name = r.get("vehicle", r.get("case"))
+        if r.get("reached") and r.get("final_distance_km") is not None and r["final_distance_km"] > ARRIVE_MAX:
+            out.append(f"{name}: reached, but it ended {r['final_distance_km']:.2f} km from the goal")
+        if r.get("flight_time") is not None and not math.isfinite(r["flight_time"]):
+            out.append(f"{name}: flight time {r['flight_time']}")
         parts = [r.get(k) for k in ("optimal_steps", "node_limit_steps", "time_limit_steps", "rescue_steps")]
         if "steps" in r and all(p is not None for p in parts) and sum(parts) != r["steps"]:
             out.append(f"{r.get('vehicle', r.get('case'))}: step counts {parts} do not add up to {r['steps']}")
@@ -61,7 +65,7 @@ def test_the_checks_see_a_contradiction():
     assert len(ex_4_9_contradictions(rows)) == 2
     rows[0].update(reached=True, cost=2953218.288)
     assert ex_4_9_contradictions(rows) == []
-    bad = [{"vehicle": "UAV1", "reached": True, "flight_time": float("nan")},
+    bad = [{"vehicle": "UAV1", "reached": True, "flight_time": 800.0, "final_distance_km": 40.0},
            {"vehicle": "UAV1 (alone)", "steps": 10, "optimal_steps": 8, "node_limit_steps": 0, "time_limit_steps": 0,
             "rescue_steps": 1}]
     assert len(rhc_contradictions(bad)) == 2
