@@ -331,9 +331,11 @@ def _example_1_verdict() -> Verdict:
                        "argument does not apply.", topic="ch4_milp")
     return Verdict(
         "4.9 (Example 1, costs)", "convention",
-        detail + " Consequence: the thesis' remark that the states in the cost make the path below the box cheaper "
+        detail + f" Corrected form: q = {w['q']}, r = {w['r']}, p = {w['p']} for Example 1, used by ex-4.9; "
+        "Tables 4.1-4.2's all-ones weights stay those of Example 2. Consequence: the thesis' remark that the states in the cost make the path below the box cheaper "
         "cannot hold either way: the problem is mirror-symmetric about y = 14 km (ex-4.9, forced-side rows).",
-        printed=r"\hat J = \sum_{i=1}^{N-1} q^T |s_i - s_f| + \sum_{i=0}^{N-1} r^T |u_i| + p^T |s_N - s_f|,\ "
+        printed=r"\hat J = \sum_{i=1}^{N-1} q^T \lvert s_i - s_f \rvert + \sum_{i=0}^{N-1} r^T \lvert u_i \rvert"
+                r" + p^T \lvert s_N - s_f \rvert,\ "
                 r"q, r, p\ 	ext{not printed}:\ J_{120} = 3013492.086 > J_{130} = 2691453.035",
         derived=r"q = (1, 1, 0, 0),\ r = (1, 1),\ p = (100, 100, 0, 0)",
         topic="ch4_milp")

@@ -20,7 +20,8 @@ def _status():
 def test_chapter_4_verdicts_are_what_we_found():
     assert _status() == {"4.2.2": "confirmed", "4.5.12 / 4.5.15": "confirmed", "4.3.6": "erratum",
                          "4.4.10": "erratum", "4.7.20": "erratum", "4.12.34-4.12.36": "confirmed",
-                         "4.12.37": "erratum", "4.11 (Example 2, fig. 4.9)": "erratum"}
+                         "4.12.37": "erratum", "4.11 (Example 2, fig. 4.9)": "erratum",
+                         "4.9 (Example 1, costs)": "convention"}
 
 
 def test_chapter_4_appears_on_the_errata_page():
@@ -97,3 +98,19 @@ def test_library_soft_forms_are_the_corrected_ones():
     dyn = C.dynamic_boxes(pb.layout, np.array([[2000.0, 0.0]]), np.array([500.0]), np.array([[1.0, 0.0]]),
                           np.array([3.0]), np.array([6.0]))
     np.testing.assert_allclose(dyn.m_cost[0], [-3.0, -6.0])          # -w1 m1 - w2 m2 (4.12.37 corrected)
+
+
+def test_example_1_costs_fall_with_the_horizon_only_when_the_final_state_weighs_more():
+    """The truncation argument of verdict '4.9 (Example 1, costs)', by computation (2 s steps)."""
+    from uavtraj.milp.examples import example_1
+    from uavtraj.milp.fixed import FixedHorizonConfig, plan_fixed_horizon
+    from uavtraj.reproduce.ch4_milp import EX1_WEIGHTS
+
+    def cost(N, **w):
+        pl = plan_fixed_horizon(example_1(1), FixedHorizonConfig(N=N, dt=2.0, time_limit=None, mip_rel_gap=0.0, **w))
+        assert pl.status == "optimal"
+        return pl.cost
+
+    assert cost(60) <= cost(65)                                   # p = q = 1: never falls
+    assert cost(60, **EX1_WEIGHTS) > cost(65, **EX1_WEIGHTS)      # p = 100 q on the positions: falls, as printed
+    assert c4.example_1_costs()["monotone_violated"]

@@ -378,7 +378,8 @@ def mission_from_scenario(scenario: Scenario) -> MissionSpec:
 
 def mission_to_scenario(spec: MissionSpec) -> Scenario:
     """The scenario with ``meta.coop`` written from ``spec`` (inverse of :func:`mission_from_scenario`)."""
-    traj = {("safety_distance" if k == "d_safe" else k): v for k, v in asdict(spec.trajectory).items()}
+    traj = {("safety_distance" if k == "d_safe" else k): v for k, v in asdict(spec.trajectory).items()
+            if v is not None}                    # an unset optional field (time_limit) is its default
     meta = {
         "format": FORMAT,
         "targets": [{"position": list(t.position), "present": t.present, "name": t.name,
