@@ -48,6 +48,7 @@ def _differences(a: dict, b: dict) -> list[str]:
 def test_timing_columns_are_the_computation_times_only():
     assert is_timing("solve_time") and is_timing("compute_time_thesis") and is_timing("step_time_max")
     assert is_timing("wall_time") and is_timing("compute_per_flight_second")
+    assert is_timing("peak_waypoint_time_max") and is_timing("total_compute_time_median")
     assert not is_timing("flight_time") and not is_timing("flight_time_thesis") and not is_timing("reached")
     assert not is_timing("time_limit_steps") and not is_timing("node_limit_steps")
 

@@ -84,6 +84,7 @@ CAUSE_MAX = 320
 TIMING_COLUMNS = frozenset({"solve_time", "elapsed", "wall_time", "search_time", "peak_step_time", "speedup",
                             "total_time_median", "total_time_max", "time_s", "seconds"})
 _TIMING_PREFIXES = ("compute_", "step_time_", "solve_time_", "time_per_")
+_TIMING_PARTS = ("compute_time", "waypoint_time", "solve_time", "step_time")
 
 
 def is_timing(column: str) -> bool:
@@ -99,7 +100,8 @@ def is_timing(column: str) -> bool:
     bool
     """
     name = column[: -len("_thesis")] if column.endswith("_thesis") else column
-    return name in TIMING_COLUMNS or name.startswith(_TIMING_PREFIXES)
+    return (name in TIMING_COLUMNS or name.startswith(_TIMING_PREFIXES)
+            or any(part in name for part in _TIMING_PARTS))
 
 
 def check_status(status: str, cause: str, notes: Iterable[str] = ()) -> None:

@@ -31,7 +31,6 @@ _CHOICES = (
 
 def _notes(res: MissionResult, spec: Any) -> list[str]:
     s = res.summary
-    mt = res.milp_time[np.isfinite(res.milp_time)]
     resolved = [t["resolved_at"] for t in res.targets if np.isfinite(t["resolved_at"])]
     by_status: dict[str, int] = {}
     for t in res.targets:
@@ -64,9 +63,6 @@ def _notes(res: MissionResult, spec: Any) -> list[str]:
         f"model or a lost link): {int(res.rescue.sum())} of {sum(oc.values())} UAV-steps"
         + (f" ({reasons})" if reasons else "") + f"; {oc.get('optimal', 0)} solves optimal, {oc.get('feasible', 0)} "
         "accepted at the node limit with an incumbent.",
-        f"Compute time per step {np.mean(res.step_time):.3f} s mean, {np.max(res.step_time):.3f} s max; per trajectory "
-        f"MILP {np.mean(mt) if mt.size else float('nan'):.4f} s mean, {np.max(mt) if mt.size else float('nan'):.3f} s "
-        "max (wall clock on a shared machine).",
         f"Maps stayed in [0, 1]: {res.maps_in_range}; mission completed: {res.completed}.",
         _CHOICES,
     ]
