@@ -34,7 +34,7 @@ from uavtraj.milp import SolverOptions, TrajectoryProblem, example_1, example_2
 from uavtraj.milp import constraints as C
 from uavtraj.milp.disjunctive import solve_disjunctive
 from uavtraj.milp.fixed import threat_rects
-from uavtraj.milp.rhc import RhcConfig, _initial_state, plan_receding
+from uavtraj.milp.rhc import NODE_BUDGET, RhcConfig, _initial_state, plan_receding
 
 THESIS = {(1, 130): 72.468, (3, 155): 652.234, (1, 120): 35.516}
 
@@ -103,10 +103,11 @@ def main() -> None:
     if args.skip_ex2:
         print(f"load average at the end: {os.getloadavg()[0]:.2f}")
         return
-    print(f"\nExample 2 (4.11), Table 4.1, receding horizon 10 x 1 s, {args.ex2_time:.0f} s simulated")
+    print(f"\nExample 2 (4.11), Table 4.1, receding horizon 10 x 1 s, {args.ex2_time:.0f} s simulated, each step the "
+          f"disjunctive search within {NODE_BUDGET} node LPs (no wall-clock limit)")
     variants = (("printed cost", {}), ("visibility cost-to-go (beyond the thesis)", {"cost_to_go": "visibility"}))
     for label, extra in variants:
-        cfg = RhcConfig.table_4_1(max_time=args.ex2_time, time_limit=0.5, stall_time=None, **extra)
+        cfg = RhcConfig.table_4_1(max_time=args.ex2_time, stall_time=None, **extra)   # the registry's node budget
         t0 = time.perf_counter()
         res = plan_receding(example_2(), cfg)
         wall = time.perf_counter() - t0
