@@ -241,3 +241,24 @@ def test_frozen_basin_note_for_the_dynamic_three_uav_case():
     assert "half-width R;" in note and "floor phi = 95.0 km at (75.0, 100.0)" in note
     assert "phi = 130.0 km at (100.0, 40.0) and (100.0, 160.0) km" in note
     assert "a depth of 35.0 km, 4.7 times the 7.5 km a 25 s plan" in note
+
+
+def test_erratum_rests_on_uav1_alone_when_the_budgeted_fleet_left_the_basin():
+    """The fleet in no basin, UAV1 alone (every step to its gap) held: still an erratum, from UAV1's basin."""
+    import types
+
+    from uavtraj.milp.examples import example_2
+    from uavtraj.reproduce.ch4_milp import _alone_erratum
+
+    sc = example_2()
+    rects = threat_rects(sc, 1.1)
+    t = np.array([0.0, 100.0, 200.0])
+    alone = types.SimpleNamespace(positions=np.stack([np.linspace(sc.vehicles[0].start[:2], (72.5, 102.5), 3)]),
+                                  reached=np.array([False]), t=t)
+    fleet = types.SimpleNamespace(counts=lambda: {"optimal": 5, "node_limit": 7, "time_limit": 0, "rescue": 0},
+                                  steps=[None] * 12)
+    notes, data, status, cause = _alone_erratum(sc, fleet, alone, rects, 3.0, 10.0, True)
+    assert status == "erratum" and "holds UAV1" in cause and "37.5 km deep" in cause and "all three arrive" in cause
+    assert "7 of 12" in notes[0] and "holds UAV1 alone" in notes[1] and data["basin_level"] == pytest.approx(135.0)
+    alone.positions = np.stack([np.linspace(sc.vehicles[0].start[:2], (160.0, 100.0), 3)])   # in no basin
+    assert _alone_erratum(sc, fleet, alone, rects, 3.0, 10.0, True) is None

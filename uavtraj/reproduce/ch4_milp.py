@@ -386,6 +386,31 @@ def _basin_note(sc: Any, res: RhcResult, ends: list[Any], held: list[int], rects
             "printed cost, which the printed formulation does not explain (see the errata).")
 
 
+def _alone_erratum(sc: Any, res: RhcResult, alone: RhcResult, rects: np.ndarray, look: float, horizon_s: float,
+                   ctg_arrived: bool) -> tuple[list[str], dict[str, Any], str, str] | None:
+    """Notes, figure data, status and cause when the fleet ``res`` left the basin but UAV1 ``alone`` did not.
+
+    The fleet's steps stop at the node budget with plans not proven optimal; ``alone`` solves
+    every step to its gap, so its basin is the one the printed cost holds exact plans in.
+    None when UAV1 alone arrived or ends in no basin.
+    """
+    end = one_norm_basin(alone.positions[0, -1], sc.vehicles[0].goal[:2], rects)
+    if end.climb <= 0.0 or bool(alone.reached[0]):
+        return None
+    c = res.counts()
+    notes = [
+        f"The three UAVs are in no basin when the run ends: {c['node_limit']} of {len(res.steps)} of their steps "
+        "ended at the node budget with a plan not proven optimal, and such plans let them slide out of the basin of "
+        "the printed cost, though none arrives. The basin holds the printed cost's exact plans: row 'UAV1 (alone)'.",
+        _basin_note(sc, alone, [end], [0], rects, look, horizon_s)
+        .replace("holds them", "holds UAV1 alone").replace("they end", "it ends"),
+    ]
+    cause = (f"the printed 1-norm cost (4.8.29) holds UAV1, each step solved to its gap, in a basin {end.depth:.1f} km "
+             f"deep against a {look:g} km look-ahead (certificate: uavtraj.milp.one_norm_basin; derivation verdict "
+             "'4.11 (Example 2, fig. 4.9)')" + ("; with the cost-to-go all three arrive" if ctg_arrived else ""))
+    return notes, _basin_data([end], [0]), "erratum", cause
+
+
 def _frozen_basin_note(sc: Any, res: RhcResult, cfg: RhcConfig) -> str:
     """The 1-norm basin of the dynamic boxes as they stand for a line of sight along x (Example 2's y = 100 km)."""
     rects = threat_rects(sc, cfg.dynamic_scale)
@@ -512,6 +537,12 @@ def ex_4_11(profile: str) -> Result:
                 f"the printed 1-norm cost (4.8.29) holds the UAVs in a basin {deep.depth:.1f} km deep against a "
                 f"{look:g} km look-ahead (certificate: uavtraj.milp.one_norm_basin; derivation verdict '4.11 (Example "
                 "2, fig. 4.9)')" + ("; with the cost-to-go they arrive" if bool(np.all(ctg.reached)) else ""))
+        if not held:
+            found = _alone_erratum(sc, res, alone, rects, look, cfg.horizon * cfg.dt, bool(np.all(ctg.reached)))
+            if found is not None:
+                more, basin, status, cause = found
+                notes.extend(more)
+                data.update(basin)
         a = rows[-1]
         if not a["reached"] and a["basin_entry_time"] is not None:
             notes.append(
