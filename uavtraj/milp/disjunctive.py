@@ -288,9 +288,10 @@ def _solve_rebuild(problem, options: SolverOptions = SolverOptions(), *, start: 
         secs = remaining(options, t0)
         if secs <= 0:
             return np.nan, np.nan, None
-        out: SolveOutcome = solve(milp, SolverOptions(time_limit=None if secs == np.inf else max(secs, 1e-3), mip_rel_gap=0.0, mip_abs_gap=0.0,
-                                                      threads=options.threads, random_seed=options.random_seed,
-                                                      presolve=options.presolve))
+        node_opts = SolverOptions(time_limit=None if secs == np.inf else max(secs, 1e-3), mip_rel_gap=0.0,
+                                  mip_abs_gap=0.0, threads=options.threads, random_seed=options.random_seed,
+                                  presolve=options.presolve)
+        out: SolveOutcome = solve(milp, node_opts)
         if out.status != "optimal" or out.x is None:
             return (np.inf if out.status == "infeasible" else np.nan), np.nan, None
         shift = const + extra_off
