@@ -8,9 +8,9 @@ pinned in ``pyproject.toml``.  A warm start is a (partial) assignment of the
 integer columns given to ``Highs.setSolution``: HiGHS fixes them, completes the
 continuous part with an LP and, when that is feasible, starts branch and bound from it.
 
-Solver trouble never escapes as an exception: a time limit, infeasibility or an internal
-error is a :class:`SolveOutcome` with a status (``"optimal"``, ``"time_limit"``,
-``"infeasible"``, ``"error"``) and, when HiGHS found one, the best incumbent.  The bound
+Solver trouble never escapes as an exception: a node budget, a time limit, infeasibility
+or an internal error is a :class:`SolveOutcome` with a status (``"optimal"``,
+``"node_limit"``, ``"time_limit"``, ``"infeasible"``, ``"error"``) and, when HiGHS found one, the best incumbent.  The bound
 of an outcome is what HiGHS proved (its MIP dual bound; an LP's optimal value; ``-inf``
 when nothing was proved) and the gap is computed from it.
 
@@ -293,8 +293,8 @@ def solve(model: SparseMilp, options: SolverOptions = SolverOptions(), *,
             status = "time_limit"
         elif ms in (K.kInfeasible, K.kUnboundedOrInfeasible):
             status, x = "infeasible", None
-        else:
-            status = "error" if x is None else "time_limit"
+        else:                                   # another end (numerical trouble, ...): not a limit
+            status = "error"
         obj = float(info.objective_function_value) if x is not None else float("nan")
         if status == "error":
             bound = float("-inf")

@@ -160,7 +160,7 @@ class FixedHorizonPlan:
     Attributes
     ----------
     status : str
-        ``"optimal"``, ``"time_limit"``, ``"infeasible"`` or ``"error"``.
+        ``"optimal"``, ``"node_limit"``, ``"time_limit"``, ``"infeasible"`` or ``"error"``.
     feasible : bool
     positions : ndarray (NV, N+1, 2) or None
         [km].

@@ -51,8 +51,8 @@ class ProblemSolution:
     Attributes
     ----------
     status : str
-        ``"optimal"``, ``"time_limit"``, ``"infeasible"`` or ``"error"`` (see
-        :class:`~uavtraj.milp._highs.SolveOutcome`).
+        ``"optimal"``, ``"node_limit"``, ``"time_limit"``, ``"infeasible"`` or ``"error"``
+        (see :class:`~uavtraj.milp._highs.SolveOutcome`).
     feasible : bool
         A solution exists and satisfies every constraint family (also the deferred ones).
     states : ndarray (NV, N+1, 4) or None
