@@ -132,3 +132,18 @@ def test_figures_draw_the_curves():
     assert ax.get_xlabel().startswith("ground range")
     names = [n for n, _ in reproduce.run("fig-5.2", "quick").figures()]
     assert names == ["fig-5.2"]
+
+
+def test_table_right_aligns_numbers_dashes_missing_values_and_formats_both_ways():
+    from uavtraj import reproduce
+
+    rows = [{"case": "a", "cost": 2691453.040345, "cost_thesis": 2691453.035, "n": 3, "gap": None},
+            {"case": "b<", "cost": float("nan"), "n": True, "extra": 1.0}]
+    html = reproduce.table(rows, fmt={"cost": ".1f", "cost_thesis": "{:,.3f}"}).data
+    assert '<td class="num">2691453.0</td>' in html and '<td class="num">2,691,453.035</td>' in html
+    assert '<td class="num">3</td>' in html and "<td>True</td>" in html       # a bool is not a number
+    assert html.count("&mdash;") == 5                                        # None, nan and three missing keys
+    assert "b&lt;" in html
+    heads = [h.split("</th>")[0] for h in html.split("<th>")[1:]]
+    assert heads == ["case", "cost", "cost_thesis", "n", "gap", "extra"]     # every key, NAME_thesis after NAME
+    assert [h.split("</th>")[0] for h in reproduce.table(rows, ["n", "case"]).data.split("<th>")[1:]] == ["n", "case"]

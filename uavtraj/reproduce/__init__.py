@@ -23,6 +23,7 @@ from ._registry import (
     same_to_printed,
     show,
     status_rows,
+    table,
     targets,
 )
 
@@ -42,5 +43,6 @@ __all__ = [
     "same_to_printed",
     "show",
     "status_rows",
+    "table",
     "targets",
 ]

@@ -61,6 +61,7 @@ __all__ = [
     "show",
     "status_rows",
     "catalogue_rows",
+    "table",
     "same_to_printed",
     "decimals_of",
     "PROFILES",
@@ -598,15 +599,13 @@ def catalogue_rows(profile: str | None = None, *, compute: bool = True) -> list[
     return out
 
 
-def _rows_html(rows: list[dict[str, Any]]) -> str:
-    import html
-
+def _ordered_columns(rows: list[dict[str, Any]]) -> list[str]:
+    """Every key of ``rows`` in order of appearance, ``NAME_thesis`` right after ``NAME``."""
     cols: list[str] = []
     for r in rows:
         for k in r:
             if k not in cols:
                 cols.append(k)
-    # put NAME_thesis right after NAME
     ordered: list[str] = []
     for c in cols:
         if c.endswith("_thesis") and c[: -len("_thesis")] in cols:
@@ -614,19 +613,61 @@ def _rows_html(rows: list[dict[str, Any]]) -> str:
         ordered.append(c)
         if f"{c}_thesis" in cols:
             ordered.append(f"{c}_thesis")
+    return ordered
 
-    def fmt(v: Any) -> str:
-        if isinstance(v, float):
-            return f"{v:.6g}"
-        return html.escape(str(v)) if v is not None else "&mdash;"
 
-    def td(v: Any) -> str:
-        num = isinstance(v, (int, float)) and not isinstance(v, bool)
-        return f'<td class="num">{fmt(v)}</td>' if num else f"<td>{fmt(v)}</td>"
+def _cell(value: Any, spec: str | None) -> str:
+    """One ``<td>``: numbers right-aligned (``class="num"``), missing and non-finite values as a dash."""
+    import html
+    import math
 
-    head = "".join(f"<th>{html.escape(c)}</th>" for c in ordered)
-    body = "".join("<tr>" + "".join(td(r.get(c)) for c in ordered) + "</tr>" for r in rows)
+    num = isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, (bool, np.bool_))
+    if value is None or (num and not math.isfinite(float(value))):
+        text = "&mdash;"
+    elif spec is not None:
+        text = html.escape(spec.format(value) if "{" in spec else format(value, spec))
+    elif isinstance(value, (float, np.floating)):
+        text = f"{float(value):.6g}"
+    else:
+        text = html.escape(str(value))
+    return f'<td class="num">{text}</td>' if num else f"<td>{text}</td>"
+
+
+def _table_html(rows: list[dict[str, Any]], cols: list[str] | None = None,
+                fmt: dict[str, str] | None = None) -> str:
+    cols = _ordered_columns(rows) if cols is None else list(cols)
+    fmt = fmt or {}
+    import html
+
+    head = "".join(f"<th>{html.escape(str(c))}</th>" for c in cols)
+    body = "".join("<tr>" + "".join(_cell(r.get(c), fmt.get(c)) for c in cols) + "</tr>" for r in rows)
     return f'<table class="uavtraj-rows"><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
+
+
+def table(rows: Iterable[dict[str, Any]], cols: Iterable[str] | None = None, fmt: dict[str, str] | None = None):
+    """A table of ``rows`` (dicts) for a notebook or a book page.
+
+    Parameters
+    ----------
+    rows : iterable of dict
+    cols : iterable of str, optional
+        Columns in order (default: every key, ``NAME_thesis`` right after ``NAME``).
+    fmt : dict, optional
+        Per column, a format spec (``".2f"``) or a format string (``"{:.2f}"``); floats
+        default to 6 significant digits.
+
+    Returns
+    -------
+    IPython.display.HTML
+        Numbers right-aligned; a missing value, None or a non-finite number is a dash.
+    """
+    from IPython.display import HTML
+
+    return HTML(_table_html(list(rows), cols, fmt))
+
+
+def _rows_html(rows: list[dict[str, Any]]) -> str:
+    return _table_html(rows)
 
 
 def show(target_id: str, profile: str | None = None, *, figures: bool = False, table: bool = True) -> Result:
