@@ -666,10 +666,6 @@ def table(rows: Iterable[dict[str, Any]], cols: Iterable[str] | None = None, fmt
     return HTML(_table_html(list(rows), cols, fmt))
 
 
-def _rows_html(rows: list[dict[str, Any]]) -> str:
-    return _table_html(rows)
-
-
 def show(target_id: str, profile: str | None = None, *, figures: bool = False, table: bool = True) -> Result:
     """Display a target in a notebook: status, rows (ours beside ``_thesis``), notes.
 
@@ -685,7 +681,7 @@ def show(target_id: str, profile: str | None = None, *, figures: bool = False, t
              f"status: <b>{res.status}</b> (profile {res.profile})"
              + (f"<br>cause: {html.escape(res.cause)}" if res.cause else "") + "</p>"]
     if table and res.rows:
-        parts.append(_rows_html(res.rows))
+        parts.append(_table_html(res.rows))
     if res.notes:
         parts.append("<ul>" + "".join(f"<li>{html.escape(n)}</li>" for n in res.notes) + "</ul>")
     display(HTML("\n".join(parts)))

@@ -49,7 +49,7 @@ EX2_COST_THESIS = 1.1899e13
 #: Example 2 is flown for this long [s]: the thesis' slowest UAV (UAV1) took 1286 s.
 EX2_MAX_TIME = 1500.0
 #: Work budget of one step of Example 2's three-UAV runs (ex-4.11): node LPs of the disjunctive
-#: search (RhcConfig's default), in place of a real-time limit, so that the rows are the same on
+#: search (the budget of the RhcConfig presets), in place of a real-time limit, so that the rows are the same on
 #: every machine and under any load.  UAV1 flown alone has no budget: HiGHS solves every step to
 #: its gap.
 EX2_NODE_LIMIT = NODE_BUDGET
@@ -354,10 +354,11 @@ def _basin_data(ends: list[Any], held: list[int]) -> dict[str, Any]:
 
 
 def _basin_note(sc: Any, res: RhcResult, ends: list[Any], held: list[int], rects: np.ndarray, look_ahead: float,
-                horizon_s: float) -> str:
+                horizon_s: float, subject: tuple[str, str] = ("them", "they end")) -> str:
     """A sentence on the 1-norm basin that holds the UAVs ``held`` (from :func:`_held`).
 
-    ``look_ahead`` [km] is ``v_max N dt``, ``horizon_s`` [s] is ``N dt``.
+    ``look_ahead`` [km] is ``v_max N dt``, ``horizon_s`` [s] is ``N dt``; ``subject`` names
+    the held UAVs as object and as subject of "end" (``("UAV1 alone", "it ends")``).
     """
     goal = np.asarray(sc.vehicles[0].goal[:2])
     b = _deepest(ends, held)
@@ -372,7 +373,8 @@ def _basin_note(sc: Any, res: RhcResult, ends: list[Any], held: list[int], rects
     below = [np.flatnonzero(np.abs(res.positions[k] - goal).sum(axis=1) < b.level) for k in held]
     entry = [float(res.t[ix[0]]) for ix in below if ix.size]
     when = f"by t = {min(entry):.0f}-{max(entry):.0f} s" if entry else "during the run"
-    return (f"Why the printed cost holds them (uavtraj.milp.one_norm_basin, on a 0.25 km grid): they end in a basin "
+    return (f"Why the printed cost holds {subject[0]} (uavtraj.milp.one_norm_basin, on a 0.25 km grid): "
+            f"{subject[1]} in a basin "
             f"of the 1-norm phi = |x - x_f| + |y - y_f| whose floor is phi = {b.floor:.1f} km at "
             f"({b.floor_point[0]:.1f}, {b.floor_point[1]:.1f}) km. Every free path from it to the goal rises to "
             f"phi = {b.level:.1f} km or more (the pass{' at ' + at + ' km' if at else ''}, {seam}): a depth of "
@@ -402,8 +404,7 @@ def _alone_erratum(sc: Any, res: RhcResult, alone: RhcResult, rects: np.ndarray,
         f"The three UAVs are in no basin when the run ends: {c['node_limit']} of {len(res.steps)} of their steps "
         "ended at the node budget with a plan not proven optimal, and such plans let them slide out of the basin of "
         "the printed cost, though none arrives. The basin holds the printed cost's exact plans: row 'UAV1 (alone)'.",
-        _basin_note(sc, alone, [end], [0], rects, look, horizon_s)
-        .replace("holds them", "holds UAV1 alone").replace("they end", "it ends"),
+        _basin_note(sc, alone, [end], [0], rects, look, horizon_s, subject=("UAV1 alone", "it ends")),
     ]
     cause = (f"the printed 1-norm cost (4.8.29) holds UAV1, each step solved to its gap, in a basin {end.depth:.1f} km "
              f"deep against a {look:g} km look-ahead (certificate: uavtraj.milp.one_norm_basin; derivation verdict "
@@ -429,8 +430,7 @@ def _frozen_basin_note(sc: Any, res: RhcResult, cfg: RhcConfig) -> str:
             f"phi = {b.level:.1f} km{' at ' + at + ' km' if at else ''}, a depth of {b.depth:.1f} km, "
             f"{b.depth / look:.1f} times the {look:g} km a {cfg.horizon * cfg.dt:g} s plan can fly "
             "(uavtraj.milp.one_norm_basin, boxes frozen as they stand there). The boxes turn as a UAV leaves the "
-            "line and the rewards make it slide along a wall; in our runs that lets the UAVs out only after long "
-            "loiters.")
+            "line and the rewards make it slide along a wall, so the boxes, and this basin, change as it moves.")
 
 
 def _arrivals(sc: Any, res: RhcResult) -> str:
@@ -485,7 +485,7 @@ def ex_4_11(profile: str) -> Result:
         cfg = RhcConfig.table_4_1(max_time=EX2_MAX_TIME, node_limit=EX2_NODE_LIMIT, stall_time=None)
     sc = example_2()
     # beyond the thesis: the same run with the visibility-graph cost-to-go, long enough to arrive; and
-    # UAV1 alone with the printed cost, every step given time to reach its gap (no other UAV, no rescue)
+    # UAV1 alone with the printed cost, every step solved by HiGHS to its gap (no other UAV, no budget)
     ctg_cfg = replace(cfg, cost_to_go="visibility", max_time=EX2_MAX_TIME)
     alone_cfg = replace(cfg, node_limit=None, method="highs")
     res, alone, ctg = _pmap(_ex2_task, [("fleet", cfg), ("alone", alone_cfg), ("fleet", ctg_cfg)], _workers())
