@@ -108,3 +108,41 @@ def test_sidebar_toggle_opens_the_navigation_on_a_narrow_screen(server, browser)
     width, links = page.evaluate(f"[{modal}.getBoundingClientRect().width, {modal}.querySelectorAll('a').length]")
     assert width > 100 and links >= 10, f"navigation opened empty: width {width}, {links} links"
     page.close()
+
+
+#: For every table: its right edge, the right edge of the article's text column, and the right edge of the
+#: nearest ancestor that scrolls horizontally (``overflow-x`` auto or scroll), or null when none does.
+_TABLE_BOXES = """() => {
+  const article = document.querySelector('article.bd-article') || document.querySelector('main');
+  const col = article.getBoundingClientRect().right;
+  return Array.from(article.querySelectorAll('table')).map(t => {
+    let box = null;
+    for (let e = t.parentElement; e && e !== article; e = e.parentElement) {
+      const o = getComputedStyle(e).overflowX;
+      if (o === 'auto' || o === 'scroll') { box = e.getBoundingClientRect().right; break; }
+    }
+    return [t.getBoundingClientRect().right, col, box, t.className];
+  });
+}"""
+
+
+@pytest.mark.parametrize("width", [1280, 390])
+def test_wide_tables_scroll_inside_their_own_box(server, browser, width):
+    """A table wider than the text column scrolls inside a box that ends within the column (desktop
+    1280 px and phone 390 px)."""
+    page = browser.new_page(viewport={"width": width, "height": 900})
+    wide = 0
+    problems = []
+    for name in pages():
+        page.goto(f"{server}/{name}.html", wait_until="networkidle")
+        for right, col, box, cls in page.evaluate(_TABLE_BOXES):
+            if right <= col + 1:
+                continue
+            wide += 1
+            if box is None or box > col + 1:
+                problems.append(f"{name}: table.{cls or '-'} ends at {right:.0f} px, column at {col:.0f} px, "
+                                f"scroll box {'none' if box is None else f'ends at {box:.0f} px'}")
+    page.close()
+    assert not problems, "\n".join(problems)
+    if width == 390:
+        assert wide > 0, "no table is wider than a phone's column: the check above tested nothing"
