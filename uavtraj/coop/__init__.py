@@ -1,16 +1,16 @@
 """Cooperative control of a team of UAVs (thesis chapter 7).
 
-So far: the Bayesian map updates (:mod:`uavtraj.coop.bayes`, eqs. 7.5.20, 7.5.21
-corrected, 7.6.22 corrected, 7.6.23).
-
-The architecture of 7.2-7.8, built and simulated:
+The architecture of 7.2-7.8:
+:mod:`~uavtraj.coop.bayes` (the Bayesian map updates, eqs. 7.5.20, 7.5.21 corrected,
+7.6.22 corrected, 7.6.23),
 :mod:`~uavtraj.coop.information` (information base, UAV states, 7.3),
 :mod:`~uavtraj.coop.maps` (sensors and map dynamics, 7.5-7.6),
 :mod:`~uavtraj.coop.tasks` (task automaton and thresholds, 7.6),
 :mod:`~uavtraj.coop.assignment` (7.7.24-7.7.29, sequential semi-greedy assignment),
 :mod:`~uavtraj.coop.paths` (Voronoi path planner, 7.2),
 :mod:`~uavtraj.coop.loiter` and :mod:`~uavtraj.coop.trajectory` (receding-horizon MILP
-with loiter circles, collision constraints, planning order, rescue plan, 7.4),
+with loiter circles, collision constraints, planning order, rescue plan, 7.4; the MILP
+is built from the constraint families of :mod:`uavtraj.milp`),
 :mod:`~uavtraj.coop.mission` (a mission in a Scenario) and
 :mod:`~uavtraj.coop.simulation` (the mission simulated to the end).
 """

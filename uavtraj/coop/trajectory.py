@@ -3,21 +3,29 @@ r"""Sequential receding-horizon trajectory generation with loiter circles (thesi
 Each UAV :math:`i` solves, at every step, a MILP over ``T`` steps of the point-mass model
 (eq. 4.2.2) whose trajectory :math:`\mathcal T_{i,t}` ends in a loiter circle
 :math:`\mathcal C_{i,t+T}`; the trajectory points and the square around the circle are its
-*plan* :math:`\mathcal D_{i,t}`.  The MILP has
+*plan* :math:`\mathcal D_{i,t}`.  The MILP is assembled from the families of
+:mod:`uavtraj.milp.constraints` on a :class:`~uavtraj.milp.model.MilpBuilder`:
 
-* the speed and acceleration polygons (4.5.12, 4.5.15) and the minimum speed (4.5.14);
-* the soft dynamic threat boundaries of 4.12 (eq. 4.12.36, rewards 4.12.37) for the
-  declared threats within reach;
-* **type 1** collision constraints (7.4.1): each trajectory point of a conflicting UAV
-  :math:`j` (at the same time step) is a square of side
+* the point mass (:func:`~uavtraj.milp.constraints.point_mass`, eq. 4.2.2) inside the
+  coarse reachable boxes of :func:`~uavtraj.milp.constraints.coarse_reach_bounds`, which
+  give the big-M constants;
+* the speed and acceleration polygons (4.5.12, 4.5.15) and the minimum speed, along the
+  headings of the current plan (:func:`~uavtraj.milp.constraints.heading_speed`) or by
+  the disjunction of 4.5.14;
+* the soft dynamic threat boundaries of 4.12 (eq. 4.12.36, rewards 4.12.37,
+  :func:`~uavtraj.milp.constraints.dynamic_boxes`) for the declared threats within reach;
+* **type 1** collision constraints (7.4.1, boxes as in 4.4.10): each trajectory point of
+  a conflicting UAV :math:`j` (at the same time step) is a square of side
   :math:`d_s = 2(\max(v_{max}\Delta t, d_{safe}) + v_{max}\Delta t)`, and where :math:`j`'s
   plan has already ended, its loiter square grown by :math:`d_s/2`;
-* **type 2** collision constraints (7.4.2, eqs. 7.4.9-7.4.10): ``N_P`` points of :math:`i`'s
-  own loiter circle (right or left, binary :math:`b^{LR}`) lie outside every conflicting
-  loiter square grown by :math:`d_{safe}` and by the arc between two samples;
+* **type 2** collision constraints (7.4.2, eqs. 7.4.9-7.4.10,
+  :func:`~uavtraj.milp.constraints.loiter_boxes`): ``N_P`` points of :math:`i`'s own
+  loiter circle (right or left, the switch binary :math:`b^{LR}` of
+  :meth:`~uavtraj.milp.model.MilpBuilder.add_switched_disjunction`) lie outside every
+  conflicting loiter square grown by :math:`d_{safe}` and by the arc between two samples;
 * a cost: the distance to the destination waypoint (a 16-gon approximation of the
-  2-norm, instead of the 1-norm of 4.8.29 which bends paths towards the diagonals) plus
-  the 1-norm of the inputs.
+  2-norm, :func:`~uavtraj.milp.constraints.polygon_distance_cost`, instead of the 1-norm
+  of 4.8.29 which bends paths towards the diagonals) plus the 1-norm of the inputs.
 
 Conflicts are resolved sequentially (7.4): in the planning order each UAV takes the
 *latest* plans of the UAVs before it and the *previous* plans of those after it.  If the
@@ -27,8 +35,9 @@ the UAV keeps the rest of its previous plan, :math:`\mathcal D_{i,t+1} = \mathca
 The budget is a branch-and-bound node limit (deterministic, so a seeded mission is
 reproducible) and a wall-clock limit as a backstop.
 
-Internally the MILP works in km, km/s and km/s^2; plans store positions [km] and
-velocities [m/s].
+The MILP works in km, km/s and km/s^2 (the families hold in any unit of length);
+:func:`solve_plan` converts at its edges: states come in and plans store positions [km]
+and velocities [m/s], accelerations [m/s^2].
 
 Examples
 --------
@@ -52,8 +61,9 @@ from typing import Any, Sequence
 import numpy as np
 
 from ..errors import ScenarioError
-
-from . import _milp as milp
+from ..milp import constraints as C
+from ..milp._highs import SolverOptions, solve
+from ..milp.model import Disjunction, MilpBuilder
 from .loiter import (
     SIDES,
     arc_margin,
@@ -348,255 +358,99 @@ def initial_plan(name: str, position: Any, velocity: Any, t: float, lim: Limits,
     return Plan(name, float(t), cfg.dt, st, np.zeros((0, 2)), side, cfg.coefficient(lim))
 
 
-# -- MILP assembly ---------------------------------------------------------------------------
-def _directions(n: int) -> np.ndarray:
-    th = 2.0 * np.pi * np.arange(1, n + 1) / n
-    return np.column_stack([np.cos(th), np.sin(th)])
+# -- MILP assembly on uavtraj.milp, in km, km/s and km/s^2 --------------------------------------
+#: A group that holds over the whole bounds within this margin is dropped; a group none of whose
+#: rows can come within it of holding makes the model infeasible (reported without a solve).
+_TOL = 1e-9
 
 
-class _Model:
-    """Columns of one UAV's MILP and the interval bounds that give tight big-M constants."""
+@dataclass
+class _Milp:
+    """One UAV's MILP: the builder, its trajectory columns, the initial state [km, km/s], the
+    speed bound [km/s] and the loiter switch column (-1: none)."""
 
-    def __init__(self, s0: np.ndarray, lim: Limits, cfg: TrajectoryConfig, area: Any) -> None:
-        self.b = milp.MilpBuilder()
-        T, dt = cfg.horizon, cfg.dt
-        self.T, self.dt = T, dt
-        vb = cfg.v_bound(lim)
-        ab = speed_bound(lim.a_max, cfg.n_accel) * _KM
-        x0 = np.array([s0[0], s0[1], s0[2] * _KM, s0[3] * _KM])
-        k = np.arange(T + 1)[:, None]
-        # reachable boxes: speed <= vb, and |v_k - v_0| <= k dt a (componentwise) from the acceleration limit
-        vlo = np.maximum(x0[2:] - k * dt * ab, -vb)
-        vhi = np.minimum(x0[2:] + k * dt * ab, vb)
-        lo = np.column_stack([x0[:2] - k * dt * vb, vlo])
-        hi = np.column_stack([x0[:2] + k * dt * vb, vhi])
-        if area is not None:
-            lo[1:, 0] = np.maximum(lo[1:, 0], min(area.xmin, x0[0]))
-            hi[1:, 0] = np.minimum(hi[1:, 0], max(area.xmax, x0[0]))
-            lo[1:, 1] = np.maximum(lo[1:, 1], min(area.ymin, x0[1]))
-            hi[1:, 1] = np.minimum(hi[1:, 1], max(area.ymax, x0[1]))
-        lo[0], hi[0] = x0, x0
-        self.X = self.b.add_vars((T + 1, 4), lb=lo, ub=hi)
-        self.U = self.b.add_vars((T, 2), lb=-ab, ub=ab)
-        self.lb_x, self.ub_x = lo, hi
-        self.x0 = x0
-        self.vb, self.ab = vb, ab
-        self.n_binary = 0
-        self._bounds_lb = [lo.ravel(), np.full(2 * T, -ab)]
-        self._bounds_ub = [hi.ravel(), np.full(2 * T, ab)]
+    b: MilpBuilder
+    lay: C.Layout
+    x0: np.ndarray
+    v_bound: float
+    switch: int = -1
 
-    def col_bounds(self, cols: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        lb = np.concatenate(self._bounds_lb)
-        ub = np.concatenate(self._bounds_ub)
-        return lb[cols], ub[cols]
 
-    def add_binaries(self, shape, lb: Any = 0.0) -> np.ndarray:
-        cols = self.b.add_vars(shape, lb=lb, ub=1.0, integer=True)
-        n = int(np.prod(shape))
-        self.n_binary += n
-        self._bounds_lb.append(np.broadcast_to(np.asarray(lb, dtype=float), shape).ravel())
-        self._bounds_ub.append(np.ones(n))
-        return cols
-
-    def add_continuous(self, shape, lb, ub, cost) -> np.ndarray:
-        cols = self.b.add_vars(shape, lb=lb, ub=ub, cost=cost)
-        n = int(np.prod(shape))
-        self._bounds_lb.append(np.broadcast_to(np.asarray(lb, dtype=float), shape).ravel())
-        self._bounds_ub.append(np.broadcast_to(np.asarray(ub, dtype=float), shape).ravel())
-        return cols
-
-    def row_max(self, cols: np.ndarray, vals: np.ndarray) -> np.ndarray:
-        """Largest value of ``sum vals * x[cols]`` over the column bounds (interval arithmetic)."""
-        lb, ub = self.col_bounds(cols)
-        return np.sum(np.maximum(vals * lb, vals * ub), axis=-1)
-
-    def row_min(self, cols: np.ndarray, vals: np.ndarray) -> np.ndarray:
-        lb, ub = self.col_bounds(cols)
-        return np.sum(np.minimum(vals * lb, vals * ub), axis=-1)
-
-    def disjunction(self, cols: np.ndarray, vals: np.ndarray, rhs: np.ndarray, *, soft: np.ndarray | None = None,
-                    soft_coef: np.ndarray | None = None) -> int:
-        """Groups (G, K) of rows ``vals . x[cols] (+ coef m) <= rhs``; at least one row per group holds.
-
-        Groups that hold everywhere in the bounds are dropped; the big-M of each kept row is
-        its largest value over the bounds.  Returns the number of groups enforced; -1 if a
-        group can never hold (the model is infeasible).
-        """
-        G, K, L = cols.shape
-        if G == 0:
-            return 0
-        extra_hi = 0.0 if soft is None else np.maximum(soft_coef, 0.0)
-        extra_best = 0.0 if soft is None else soft_coef  # soft variables at their best value 1
-        hi = self.row_max(cols, vals)
-        lo = self.row_min(cols, vals) + (0.0 if soft is None else np.minimum(soft_coef, 0.0))
-        always = np.any(hi + extra_best - rhs <= 1e-9, axis=1)
-        keep = ~always
-        never = np.all(lo - rhs > 1e-9, axis=1)
-        if np.any(never & keep):
-            return -1
-        if not np.any(keep):
-            return 0
-        cols, vals, rhs = cols[keep], vals[keep], rhs[keep]
-        hi = hi[keep] + (extra_hi[keep] if soft is not None else 0.0)
-        Gk = cols.shape[0]
-        impossible = (lo[keep] - rhs > 1e-9).astype(float)  # rows that cannot hold: binary fixed at 1
-        bcols = self.add_binaries((Gk, K), lb=impossible)
-        M = np.maximum(hi - rhs, 0.0)
-        parts_c = [cols.reshape(Gk * K, L)]
-        parts_v = [vals.reshape(Gk * K, L)]
-        if soft is not None:
-            parts_c.append(soft[keep].reshape(-1, 1))
-            parts_v.append(soft_coef[keep].reshape(-1, 1))
-        parts_c.append(bcols.reshape(-1, 1))
-        parts_v.append(-M.reshape(-1, 1))
-        self.b.add_rows(np.hstack(parts_c), np.hstack(parts_v), hi=rhs.reshape(-1))
-        self.b.add_rows(bcols, 1.0, hi=K - 1.0)
-        return Gk
+def _add_hard(b: MilpBuilder, d: Disjunction) -> bool:
+    """Enforce the groups of ``d`` that do not always hold; False (nothing added) if one never can."""
+    d = d.take(~d.always_satisfied(b.lb, b.ub, tol=_TOL))
+    if np.any(d.never_satisfied(b.lb, b.ub, tol=_TOL)):
+        return False
+    if d.shape[0]:
+        b.add_disjunction(d)
+    return True
 
 
 def _base_model(s0: np.ndarray, waypoint: np.ndarray, lim: Limits, cfg: TrajectoryConfig, area: Any,
-                headings: np.ndarray | None = None) -> _Model:
-    m = _Model(s0, lim, cfg, area)
-    b, X, U, T, dt = m.b, m.X, m.U, m.T, m.dt
-    # dynamics (4.2.2): p+ = p + dt v + dt^2/2 u, v+ = v + dt u
-    k = np.arange(T)
-    for ax in range(2):
-        b.add_rows(np.column_stack([X[k + 1, ax], X[k, ax], X[k, 2 + ax], U[k, ax]]),
-                   np.array([1.0, -1.0, -dt, -0.5 * dt * dt]), lo=0.0, hi=0.0)
-        b.add_rows(np.column_stack([X[k + 1, 2 + ax], X[k, 2 + ax], U[k, ax]]), np.array([1.0, -1.0, -dt]),
-                   lo=0.0, hi=0.0)
-    # speed polygon (4.5.12) and acceleration polygon (4.5.15)
-    Dv = _directions(cfg.n_velocity)
-    kk = np.repeat(np.arange(1, T + 1), len(Dv))
-    dd = np.tile(Dv, (T, 1))
-    b.add_rows(np.column_stack([X[kk, 2], X[kk, 3]]), dd, hi=lim.v_max * _KM)
-    Da = _directions(cfg.n_accel)
-    kk = np.repeat(np.arange(T), len(Da))
-    b.add_rows(np.column_stack([U[kk, 0], U[kk, 1]]), np.tile(Da, (T, 1)), hi=lim.a_max * _KM)
-    # minimum speed: along the reference headings (linear), or the disjunction of 4.5.14
+                headings: np.ndarray | None = None) -> _Milp:
+    """Point mass, speed and acceleration polygons, minimum speed and cost of one UAV (state in km, m/s)."""
+    T, dt = cfg.horizon, cfg.dt
+    vb = cfg.v_bound(lim)
+    ab = speed_bound(lim.a_max, cfg.n_accel) * _KM
+    x0 = np.array([[s0[0], s0[1], s0[2] * _KM, s0[3] * _KM]])
+    box = None if area is None else (area.xmin, area.xmax, area.ymin, area.ymax)
+    lo, hi = C.coarse_reach_bounds(x0, T, dt, [vb], [ab], area=box)
+    b = MilpBuilder()
+    lay = C.point_mass(b, x0, T, dt, lo, hi, [lim.a_max * _KM], cfg.n_accel, u_bound=np.full((1, 2), ab))
+    C.speed_limit(b, lay, [lim.v_max * _KM], cfg.n_velocity)
+    C.accel_limit(b, lay, [lim.a_max * _KM], cfg.n_accel)
     if lim.v_min > 0 and headings is not None:
-        b.add_rows(X[1:, 2:], -headings, hi=-lim.v_min * _KM)
+        C.heading_speed(b, lay, headings[None], [lim.v_min * _KM])
     elif cfg.n_min_speed and lim.v_min > 0:
-        Dm = _directions(cfg.n_min_speed)
-        vk = X[1:, 2:]  # (T, 2)
-        cols = np.broadcast_to(vk[:, None, :], (T, len(Dm), 2)).copy()
-        vals = np.broadcast_to(-Dm[None], (T, len(Dm), 2)).copy()
-        m.disjunction(cols, vals, np.full((T, len(Dm)), -lim.v_min * _KM))
-    # cost: polygon distance to the waypoint (epigraph) + |u|_1
-    Dc = _directions(cfg.n_cost)
+        _add_hard(b, C.min_speed(lay, [lim.v_min * _KM], cfg.n_min_speed))
     w = np.ones(T)
     w[-1] = cfg.w_terminal
-    E = m.add_continuous(T, lb=0.0, ub=np.inf, cost=w)
-    kk = np.repeat(np.arange(1, T + 1), len(Dc))
-    dd = np.tile(Dc, (T, 1))
-    e = np.repeat(E, len(Dc))
-    b.add_rows(np.column_stack([X[kk, 0], X[kk, 1], e]), np.column_stack([dd, -np.ones(len(kk))]),
-               hi=dd @ np.asarray(waypoint, dtype=float))
-    V = m.add_continuous((T, 2), lb=0.0, ub=np.inf, cost=cfg.w_input)
-    b.add_rows(np.column_stack([U.ravel(), V.ravel()]), np.array([1.0, -1.0]), hi=0.0)
-    b.add_rows(np.column_stack([U.ravel(), V.ravel()]), np.array([-1.0, -1.0]), hi=0.0)
-    return m
+    C.polygon_distance_cost(b, lay, np.asarray(waypoint, dtype=float)[None, :2], cfg.n_cost, w)
+    C.input_one_norm(b, lay, cfg.w_input)
+    return _Milp(b, lay, x0[0], vb)
 
 
-def _box_groups(m: _Model, steps: np.ndarray, boxes: np.ndarray) -> int:
-    """Position at step ``steps[g]`` outside box ``boxes[g] = (xmin, xmax, ymin, ymax)`` (4.4.10 form)."""
-    if len(steps) == 0:
-        return 0
-    X = m.X
-    xk, yk = X[steps, 0], X[steps, 1]
-    cols = np.stack([xk, xk, yk, yk], axis=1)[..., None]
-    vals = np.broadcast_to(np.array([1.0, -1.0, 1.0, -1.0])[None, :, None], cols.shape).copy()
-    rhs = np.column_stack([boxes[:, 0], -boxes[:, 1], boxes[:, 2], -boxes[:, 3]])
-    return m.disjunction(cols, vals, rhs)
+def _type1_groups(m: _Milp, boxes: np.ndarray) -> bool:
+    """Position at each step outside the boxes ``boxes[j, k] = (xmin, xmax, ymin, ymax)`` of UAV ``j`` (7.4.1)."""
+    if boxes.size == 0:
+        return True
+    B, T = boxes.shape[:2]
+    d = C.boxes(m.lay, np.swapaxes(boxes, 0, 1))               # groups step-major
+    return _add_hard(m.b, d.take(np.arange(T * B).reshape(T, B).T.ravel()))   # UAV-major
 
 
-def _loiter_groups(m: _Model, boxes: np.ndarray, c: float, n_points: int) -> int:
-    """The loiter circle's sample points outside each box (eqs. 7.4.9-7.4.10, shared binaries)."""
+def _type2_groups(m: _Milp, boxes: np.ndarray, c: float, n_points: int) -> bool:
+    """The loiter circle's sample points outside each box, right or left circle (eqs. 7.4.9-7.4.10)."""
     if len(boxes) == 0:
-        return 0
-    T = m.T
-    xT, yT, vx, vy = m.X[T]
-    th = 2.0 * np.pi * np.arange(1, n_points) / n_points
-    cm, sn = np.cos(th) - 1.0, np.sin(th)
-    # coefficients of (x_T, y_T, vx_T, vy_T) in x_theta, y_theta for the right (s=1) and left (s=-1) circles
-    def coef(s: float) -> tuple[np.ndarray, np.ndarray]:
-        ax = np.column_stack([np.ones_like(th), np.zeros_like(th), -s * c * sn, -s * c * cm])
-        ay = np.column_stack([np.zeros_like(th), np.ones_like(th), s * c * cm, -s * c * sn])
-        return ax, ay
-    zc = np.array([xT, yT, vx, vy])
-    G = len(boxes) * len(th)
-    rhs = np.column_stack([np.repeat(boxes[:, 0], len(th)), -np.repeat(boxes[:, 1], len(th)),
-                           np.repeat(boxes[:, 2], len(th)), -np.repeat(boxes[:, 3], len(th))])  # (G, 4)
-    rows = {}
-    for side, s in (("right", 1.0), ("left", -1.0)):
-        ax, ay = coef(s)
-        a = np.stack([ax, -ax, ay, -ay], axis=1)  # (n_th, 4, 4)
-        rows[side] = np.tile(a, (len(boxes), 1, 1))  # (G, 4, 4)
-    cols = np.broadcast_to(zc, (G, 4, 4))
-    hiR = m.row_max(cols, rows["right"]) - rhs
-    hiL = m.row_max(cols, rows["left"]) - rhs
-    loR = m.row_min(cols, rows["right"]) - rhs
-    loL = m.row_min(cols, rows["left"]) - rhs
-    always = np.any((hiR <= 1e-9) & (hiL <= 1e-9), axis=1)
-    keep = ~always
-    if not np.any(keep):
-        return 0
-    never = np.all(loR > 1e-9, axis=1) & np.all(loL > 1e-9, axis=1)
-    if np.any(never[keep]):
-        return -1
-    Gk = int(keep.sum())
-    bLR = m.add_binaries(1)[0]
-    bb = m.add_binaries((Gk, 4))
-    M = np.maximum(np.maximum(hiR[keep], hiL[keep]), 0.0)
-    OR = np.maximum(hiR[keep], 0.0)
-    OL = np.maximum(hiL[keep], 0.0)
-    c4 = cols[keep].reshape(Gk * 4, 4)
-    # right circle: a_R z - OR b_LR - M b <= rhs
-    m.b.add_rows(np.column_stack([c4, np.full(Gk * 4, bLR), bb.reshape(-1)]),
-                 np.column_stack([rows["right"][keep].reshape(Gk * 4, 4), -OR.reshape(-1), -M.reshape(-1)]),
-                 hi=rhs[keep].reshape(-1))
-    # left circle: a_L z + OL b_LR - M b <= rhs + OL
-    m.b.add_rows(np.column_stack([c4, np.full(Gk * 4, bLR), bb.reshape(-1)]),
-                 np.column_stack([rows["left"][keep].reshape(Gk * 4, 4), OL.reshape(-1), -M.reshape(-1)]),
-                 hi=(rhs[keep] + OL).reshape(-1))
-    m.b.add_rows(bb, 1.0, hi=3.0)
-    m.bLR = bLR
-    return Gk
+        return True
+    right, left = C.loiter_boxes(m.lay, boxes, c, n_points)
+    b = m.b
+    if np.any(right.never_satisfied(b.lb, b.ub, tol=_TOL) & left.never_satisfied(b.lb, b.ub, tol=_TOL)):
+        return False
+    m.switch = b.add_switched_disjunction(right, left, tol=_TOL).switch
+    return True
 
 
-def _radar_groups(m: _Model, threats: Sequence[tuple[np.ndarray, float]], waypoint: np.ndarray,
-                  cfg: TrajectoryConfig) -> int:
-    """Soft dynamic threat boundaries (eq. 4.12.36) with the rewards of 4.12.37, normalised by d_p^c."""
-    if not threats:
-        return 0
-    T = m.T
-    p0 = m.x0[:2]
-    los = np.asarray(waypoint, dtype=float) - p0
+def _radar_groups(m: _Milp, threats: Sequence[tuple[np.ndarray, float]], waypoint: np.ndarray,
+                  cfg: TrajectoryConfig) -> None:
+    """Soft dynamic threat boundaries (eq. 4.12.36) with the rewards of 4.12.37, normalised by d_p^c.
+
+    The reward of a step whose box always holds is a constant left out of the objective.
+    """
+    los = np.asarray(waypoint, dtype=float) - m.x0[:2]
     dc = float(np.hypot(*los))
-    e2 = los / dc if dc > 1e-9 else np.array([1.0, 0.0])  # along the line of sight
-    e1 = np.array([e2[1], -e2[0]])                          # across it
-    n = 0
-    steps = np.arange(1, T + 1)
+    e = los / dc if dc > 1e-9 else np.array([1.0, 0.0])    # along the line of sight
+    w1, w2 = cfg.radar_alpha * max(dc, 1.0), cfg.radar_beta * max(dc, 1.0)
+    b = m.b
     for pos, R in threats:
-        R = float(R) * cfg.radar_margin
-        pos = np.asarray(pos, dtype=float)[:2]
-        cx = np.stack([m.X[steps, 0], m.X[steps, 1]], -1)  # (T, 2)
-        cols = np.broadcast_to(cx[:, None, :], (T, 4, 2)).copy()
-        vals = np.broadcast_to(np.stack([e1, -e1, e2, -e2])[None], (T, 4, 2)).copy()
-        rhs = np.broadcast_to(np.array([e1 @ pos, -(e1 @ pos), e2 @ pos, -(e2 @ pos)]), (T, 4)).copy()
-        soft = None
-        # soft variables m1 (rows 0, 1) and m2 (rows 2, 3) with rewards -w1, -w2 (4.12.37)
-        hi = m.row_max(cols, vals)
-        always = np.any(hi + R - rhs <= 1e-9, axis=1)
-        if np.all(always):
+        d = C.dynamic_boxes(m.lay, np.asarray(pos, dtype=float)[None, :2], [float(R) * cfg.radar_margin], e[None],
+                            [w1], [w2])
+        d = d.take(~d.always_satisfied(b.lb, b.ub, tol=_TOL))
+        if not d.shape[0]:
             continue
-        g = np.flatnonzero(~always)
-        w1, w2 = cfg.radar_alpha * max(dc, 1.0), cfg.radar_beta * max(dc, 1.0)
-        soft = m.add_continuous((len(g), 2), lb=0.0, ub=1.0, cost=np.broadcast_to([-w1, -w2], (len(g), 2)))
-        soft_cols = soft[:, [0, 0, 1, 1]]
-        added = m.disjunction(cols[g], vals[g], rhs[g], soft=soft_cols, soft_coef=np.full((len(g), 4), R))
-        n += max(added, 0)
-    return n
+        # soft variables before the binaries; a dynamic box always has a row that can hold
+        soft = b.add_vars((d.shape[0], 2), lb=0.0, ub=1.0, cost=d.m_cost)
+        b.add_disjunction(d, m_cols=soft)
 
 
 def solve_plan(state: Any, waypoint: Any, lim: Limits, cfg: TrajectoryConfig, *, t: float, name: str,
@@ -653,7 +507,7 @@ def solve_plan(state: Any, waypoint: Any, lim: Limits, cfg: TrajectoryConfig, *,
     reach = m.x0[:2]
     RA = cfg.conflict_radius(lim)
     # type 1: points of the others at the same steps, or their loiter squares once their plan has ended
-    steps, boxes, loiter_boxes = [], [], []
+    boxes, parked = [], []
     for o in others:
         pts, in_loiter = o.sample_points(times)
         ob = o.box
@@ -663,29 +517,28 @@ def solve_plan(state: Any, waypoint: Any, lim: Limits, cfg: TrajectoryConfig, *,
             else:
                 q = pts[k]
                 bx = np.array([q[0] - h, q[0] + h, q[1] - h, q[1] + h])
-            steps.append(k + 1)
             boxes.append(bx)
         if np.min(np.abs(_box_distance(ob, reach))) <= RA + h:
-            loiter_boxes.append(ob)
-    n1 = _box_groups(m, np.asarray(steps, dtype=int), np.asarray(boxes).reshape(-1, 4))
+            parked.append(ob)
+    ok1 = _type1_groups(m, np.asarray(boxes).reshape(-1, T, 4))
     # type 2: own loiter circle outside the others' loiter squares (grown by d_safe + arc margin)
     grow = cfg.d_safe + float(arc_margin(cfg.r_max(lim), cfg.n_loiter))
-    lb_ = np.asarray(loiter_boxes).reshape(-1, 4) + np.array([-grow, grow, -grow, grow])
-    n2 = _loiter_groups(m, lb_, c, cfg.n_loiter)
+    ok2 = _type2_groups(m, np.asarray(parked).reshape(-1, 4) + np.array([-grow, grow, -grow, grow]), c,
+                        cfg.n_loiter)
     # threats within reach of this horizon (4.12: known once within v_max T of their range)
     near = []
     for pos, R in threats:
         d = float(np.hypot(*(np.asarray(pos, dtype=float)[:2] - reach)))
         inside_wp = float(np.hypot(*(np.asarray(pos, dtype=float)[:2] - wp))) <= R * cfg.radar_margin
-        if d <= R * cfg.radar_margin * np.sqrt(2.0) + T * dt * m.vb and not inside_wp:
+        if d <= R * cfg.radar_margin * np.sqrt(2.0) + T * dt * m.v_bound and not inside_wp:
             near.append((pos, R))
     _radar_groups(m, near, wp, cfg)
-    if n1 < 0 or n2 < 0:
-        return PlanOutcome("infeasible", solve_time=time.perf_counter() - t0, n_binary=m.n_binary,
+    if not (ok1 and ok2):
+        return PlanOutcome("infeasible", solve_time=time.perf_counter() - t0, n_binary=m.b.n_integer,
                            message="a collision square covers every reachable point")
     model = m.b.build()
-    opts = milp.SolverOptions(time_limit=cfg.time_limit, mip_rel_gap=cfg.mip_rel_gap, node_limit=cfg.node_limit)
-    out = milp.solve(model, opts)
+    opts = SolverOptions(time_limit=cfg.time_limit, mip_rel_gap=cfg.mip_rel_gap, node_limit=cfg.node_limit)
+    out = solve(model, opts)
     elapsed = time.perf_counter() - t0
     base = dict(solve_time=elapsed, n_binary=model.n_integer, n_rows=int(model.rl.size), nodes=out.nodes,
                 message=out.message)
@@ -693,11 +546,9 @@ def solve_plan(state: Any, waypoint: Any, lim: Limits, cfg: TrajectoryConfig, *,
         st = {"infeasible": "infeasible", "error": "error"}.get(out.status, "missed")
         return PlanOutcome(st, **base)
     x = out.x
-    Xv = x[m.X]
-    Uv = x[m.U]
-    side = "right"
-    if getattr(m, "bLR", None) is not None and x[m.bLR] > 0.5:
-        side = "left"
+    Xv = x[m.lay.s[0]]
+    Uv = x[m.lay.u[0]]
+    side = "left" if m.switch >= 0 and x[m.switch] > 0.5 else "right"
     states = np.column_stack([Xv[:, :2], Xv[:, 2:] / _KM])
     states[0] = s0
     plan = Plan(name, float(t), dt, states, Uv / _KM, side, c)

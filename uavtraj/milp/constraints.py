@@ -2,7 +2,9 @@ r"""The constraint families of thesis chapter 4, each assembled for all vehicles
 
 Internal units are SI: positions [m], velocities [m/s], accelerations [m/s^2], time
 [s] — the units of the thesis' cost values (Example 1 prints costs of about 3e6, sums of
-distances in metres).  The planners convert kilometres at their edges.
+distances in metres).  The planners convert kilometres at their edges.  The rows
+themselves hold in any consistent unit of length (time is always in seconds): the
+cooperative layer of chapter 7 builds them in km, km/s and km/s^2.
 
 Continuous families add rows to a :class:`~uavtraj.milp.model.MilpBuilder` directly:
 the zero-order-hold point mass (eq. 4.2.2), the polygonal speed and acceleration limits
@@ -13,6 +15,14 @@ radar boxes hard (4.3.4-4.3.5), soft (4.3.6 as printed, and the centre-relative 
 form 4.3.7), inter-vehicle collision hard (4.4.10) and soft (4.4.11), minimum speed
 (4.5.14), avoidance of given points (other UAVs' plans, 7.4.1) and the line-of-sight
 boxes with distance-scaled rewards (4.12.34-4.12.37).
+
+For the receding-horizon plans of chapter 7 (:mod:`uavtraj.coop.trajectory`): coarse
+bounds from isotropic speed and acceleration limits (:func:`coarse_reach_bounds`), the
+minimum speed along reference headings (:func:`heading_speed`, one linear row per step),
+the polygonal distance to a waypoint (:func:`polygon_distance_cost`), the 1-norm of the
+inputs alone (:func:`input_one_norm`) and the loiter circle after the last step outside
+given boxes, on the right or the left circle (:func:`loiter_boxes`, eqs. 7.4.9-7.4.10, a
+pair of configurations for :meth:`~uavtraj.milp.model.MilpBuilder.add_switched_disjunction`).
 """
 
 from __future__ import annotations
@@ -31,6 +41,11 @@ __all__ = [
     "one_norm_cost",
     "reach_bounds",
     "reach_ranges",
+    "coarse_reach_bounds",
+    "heading_speed",
+    "polygon_distance_cost",
+    "input_one_norm",
+    "loiter_boxes",
     "boxes",
     "collisions",
     "point_avoidance",
@@ -145,6 +160,60 @@ def reach_bounds(s0: np.ndarray, N: int, dt: float, v_max: np.ndarray, a_max: np
     return lb, ub
 
 
+def coarse_reach_bounds(s0: np.ndarray, N: int, dt: float, v_bound: np.ndarray, a_bound: np.ndarray, *,
+                        area: tuple[float, float, float, float] | None = None) -> tuple[np.ndarray, np.ndarray]:
+    r"""Box bounds on the states at each step from isotropic speed and acceleration bounds.
+
+    Each velocity component lies within ``[-v_bound, v_bound]`` and within
+    :math:`i\Delta t\,a_{bound}` of the initial one; each position component within
+    :math:`i\Delta t\,v_{bound}` of the initial one (looser than :func:`reach_bounds`,
+    which integrates the velocity bounds step by step).  With ``v_bound`` and ``a_bound``
+    the circumradii of the speed and acceleration polygons (:math:`v_{max}/\cos(\pi/N_C)`)
+    they are implied by the constraints.  An area bounds the positions of steps
+    ``1..N``, extended to contain the initial position when it lies outside.
+
+    Parameters
+    ----------
+    s0 : ndarray (NV, 4)
+        Initial states (positions, velocities in any consistent unit of length).
+    N : int
+    dt : float
+        [s].
+    v_bound, a_bound : ndarray (NV,)
+        Largest speed and acceleration.
+    area : (xmin, xmax, ymin, ymax), optional
+
+    Returns
+    -------
+    lb, ub : ndarray (NV, N+1, 4)
+        Step 0 is the initial state.
+
+    Examples
+    --------
+    >>> lb, ub = coarse_reach_bounds(np.array([[0.0, 0.0, 0.1, 0.0]]), 2, 5.0, np.array([0.3]), np.array([0.01]))
+    >>> ub[0, :, 0].round(6).tolist(), ub[0, :, 2].round(6).tolist()    # x [km], vx [km/s]
+    ([0.0, 1.5, 3.0], [0.1, 0.15, 0.2])
+    """
+    s0 = np.asarray(s0, dtype=float)
+    vb = np.asarray(v_bound, dtype=float).reshape(-1)[:, None, None]
+    ab = np.asarray(a_bound, dtype=float).reshape(-1)[:, None, None]
+    k = np.arange(N + 1)[None, :, None]
+    v0, p0 = s0[:, None, 2:], s0[:, None, :2]
+    vlo = np.maximum(v0 - k * dt * ab, -vb)
+    vhi = np.minimum(v0 + k * dt * ab, vb)
+    lo = np.concatenate([p0 - k * dt * vb, vlo], axis=-1)
+    hi = np.concatenate([p0 + k * dt * vb, vhi], axis=-1)
+    if area is not None:
+        xmin, xmax, ymin, ymax = area
+        x0, y0 = s0[:, None, 0], s0[:, None, 1]
+        lo[:, 1:, 0] = np.maximum(lo[:, 1:, 0], np.minimum(xmin, x0))
+        hi[:, 1:, 0] = np.minimum(hi[:, 1:, 0], np.maximum(xmax, x0))
+        lo[:, 1:, 1] = np.maximum(lo[:, 1:, 1], np.minimum(ymin, y0))
+        hi[:, 1:, 1] = np.minimum(hi[:, 1:, 1], np.maximum(ymax, y0))
+    lo[:, 0], hi[:, 0] = s0, s0
+    return lo, hi
+
+
 def _support(radius: np.ndarray, n_sides: int, a: np.ndarray) -> np.ndarray:
     """Support function ``max_{w in P} a.w`` of circumscribed ``N_C``-gons of the given radii.
 
@@ -222,7 +291,7 @@ def reach_ranges(d: Disjunction, lay: "Layout", s0: np.ndarray, v_max: np.ndarra
 
 
 def point_mass(b: MilpBuilder, s0: np.ndarray, N: int, dt: float, lb: np.ndarray, ub: np.ndarray,
-               a_max: np.ndarray, n_accel: int) -> Layout:
+               a_max: np.ndarray, n_accel: int, *, u_bound: np.ndarray | None = None) -> Layout:
     r"""State and input columns with the zero-order-hold point mass (eq. 4.2.2).
 
     .. math::
@@ -244,13 +313,20 @@ def point_mass(b: MilpBuilder, s0: np.ndarray, N: int, dt: float, lb: np.ndarray
     a_max : ndarray (NV,)
         [m/s^2], bounds the input components.
     n_accel : int
+    u_bound : ndarray (NV, 2), optional
+        Bounds ``|u_x|, |u_y| <=`` of the input components; default the extent of the
+        acceleration polygon (:func:`~uavtraj.milp.model.polygon_component_max` of
+        ``a_max``).
     """
     NV = s0.shape[0]
     lb = lb.copy()
     ub = ub.copy()
     lb[:, 0], ub[:, 0] = s0, s0
     s = b.add_vars((NV, N + 1, 4), lb=lb, ub=ub)
-    A = np.stack([polygon_component_max(a, n_accel) for a in np.atleast_1d(a_max)])
+    if u_bound is not None:
+        A = np.broadcast_to(np.asarray(u_bound, dtype=float), (NV, 2))
+    else:
+        A = np.stack([polygon_component_max(a, n_accel) for a in np.atleast_1d(a_max)])
     u = b.add_vars((NV, N, 2), lb=-A[:, None, :], ub=A[:, None, :])
     # position rows: x_{i+1} - x_i - dt v_i - dt^2/2 u_i = 0 ; velocity rows: v_{i+1} - v_i - dt u_i = 0
     for c in range(2):
@@ -287,6 +363,91 @@ def accel_limit(b: MilpBuilder, lay: Layout, a_max: np.ndarray, n_sides: int) ->
     _polygon_rows(b, lay.u, a_max, n_sides)
 
 
+def heading_speed(b: MilpBuilder, lay: Layout, headings: np.ndarray, v_min: np.ndarray) -> None:
+    r"""Minimum speed along given unit headings, one linear row per step (4.5.14 linearised).
+
+    .. math:: \hat h_{pi} \cdot v_{pi} \ge v_{min,p}, \qquad i = 1..N,
+
+    a half-plane inside the exterior of the minimum-speed circle: with the headings of a
+    plan the vehicle already flies (which satisfies the rows), it replaces the binaries of
+    :func:`min_speed` (the thesis notes in 4.6 that they make the problem hard).
+
+    Parameters
+    ----------
+    headings : ndarray (NV, N, 2)
+        Unit vectors of steps 1..N.
+    v_min : ndarray (NV,)
+        Minimum speeds.
+    """
+    V = lay.vel()
+    NV, N = V.shape[:2]
+    h = np.broadcast_to(np.asarray(headings, dtype=float), (NV, N, 2))
+    lo = np.broadcast_to(-np.asarray(v_min, dtype=float).reshape(-1)[:, None], (NV, N))
+    b.add_rows(V.reshape(-1, 2), -h.reshape(-1, 2), hi=lo.reshape(-1))
+
+
+def polygon_distance_cost(b: MilpBuilder, lay: Layout, target: np.ndarray, n_sides: int, weight) -> np.ndarray:
+    r"""Weighted distance of the positions to a target point, as a polygon (epigraph rows).
+
+    .. math::
+        J = \sum_{i=1}^{N} w_i e_{pi}, \qquad
+        c_m \cdot (x_{pi} - x_{p,f}) \le e_{pi}, \quad m = 1..N_C,
+
+    with the normals :math:`c_m` of :func:`~uavtraj.milp.model.polygon_directions`: ``e``
+    is the gauge of the regular ``N_C``-gon inscribed in the unit circle, within a factor
+    :math:`\cos(\pi/N_C)` of the 2-norm in every direction (the 1-norm of 4.8.29 is off
+    by up to :math:`\sqrt 2` and bends paths towards the diagonals).
+
+    Parameters
+    ----------
+    target : ndarray (NV, 2)
+        Target positions.
+    n_sides : int
+    weight : array_like (N,) or (NV, N)
+        Weight of each step's distance.
+
+    Returns
+    -------
+    ndarray of int (NV, N)
+        The distance columns.
+    """
+    NV, N = lay.NV, lay.N
+    C = polygon_directions(n_sides)
+    target = np.asarray(target, dtype=float).reshape(NV, 2)
+    e = b.add_vars((NV, N), lb=0.0, ub=np.inf, cost=np.broadcast_to(np.asarray(weight, dtype=float), (NV, N)))
+    P = lay.pos()
+    kk = np.repeat(np.arange(N), n_sides)
+    dd = np.tile(C, (N, 1))
+    vals = np.column_stack([dd, -np.ones(len(kk))])
+    for p in range(NV):
+        cols = np.column_stack([P[p, kk, 0], P[p, kk, 1], np.repeat(e[p], n_sides)])
+        b.add_rows(cols, vals, hi=dd @ target[p])
+    return e
+
+
+def input_one_norm(b: MilpBuilder, lay: Layout, r) -> np.ndarray:
+    r"""The 1-norm of the inputs with slack variables, :math:`\sum_i r^T v_{pi}`, :math:`\pm u_{pik} \le v_{pik}`
+    (the input part of eqs. 4.8.29-4.8.31).
+
+    Parameters
+    ----------
+    r : array_like (2,) or (NV, 2)
+        Weights.
+
+    Returns
+    -------
+    ndarray of int (NV, N, 2)
+        The slack columns of inputs 0..N-1.
+    """
+    NV, N = lay.NV, lay.N
+    r = np.broadcast_to(np.asarray(r, dtype=float), (NV, 2))
+    v = b.add_vars((NV, N, 2), lb=0.0, cost=np.repeat(r[:, None, :], N, axis=1))
+    cols = np.stack([lay.u, v], axis=-1).reshape(-1, 2)
+    b.add_rows(cols, np.array([1.0, -1.0]), hi=0.0)
+    b.add_rows(cols, np.array([-1.0, -1.0]), hi=0.0)
+    return v
+
+
 def one_norm_cost(b: MilpBuilder, lay: Layout, s_final: np.ndarray, q, r, p) -> tuple[np.ndarray, np.ndarray]:
     r"""The 1-norm cost with slack variables (eqs. 4.8.29-4.8.31).
 
@@ -309,18 +470,14 @@ def one_norm_cost(b: MilpBuilder, lay: Layout, s_final: np.ndarray, q, r, p) -> 
     NV, N = lay.NV, lay.N
     q = np.broadcast_to(np.asarray(q, dtype=float), (NV, 4))
     p = np.broadcast_to(np.asarray(p, dtype=float), (NV, 4))
-    r = np.broadcast_to(np.asarray(r, dtype=float), (NV, 2))
     wcost = np.repeat(q[:, None, :], N, axis=1)
     wcost[:, -1] = p
     w = b.add_vars((NV, N, 4), lb=0.0, cost=wcost)
-    v = b.add_vars((NV, N, 2), lb=0.0, cost=np.repeat(r[:, None, :], N, axis=1))
     sf = np.broadcast_to(np.asarray(s_final, dtype=float)[:, None, :], (NV, N, 4)).reshape(-1)
     cols = np.stack([lay.s[:, 1:], w], axis=-1).reshape(-1, 2)
     b.add_rows(cols, np.array([1.0, -1.0]), hi=sf)       # s - w <= sf
     b.add_rows(cols, np.array([-1.0, -1.0]), hi=-sf)     # -s - w <= -sf
-    cols = np.stack([lay.u, v], axis=-1).reshape(-1, 2)
-    b.add_rows(cols, np.array([1.0, -1.0]), hi=0.0)
-    b.add_rows(cols, np.array([-1.0, -1.0]), hi=0.0)
+    v = input_one_norm(b, lay, r)
     return w, v
 
 
@@ -528,6 +685,63 @@ def dynamic_boxes(lay: Layout, centres: np.ndarray, ranges: np.ndarray, los: np.
     pk = key[:, 0]
     m_cost = -np.column_stack([np.asarray(w1, dtype=float)[pk], np.asarray(w2, dtype=float)[pk]])
     return Disjunction("dynamic", cols, vals, rhs, key, m_slot=np.array([0, 0, 1, 1]), m_coef=m_coef, m_cost=m_cost)
+
+
+def loiter_boxes(lay: Layout, rects: np.ndarray, c: float, n_points: int, *,
+                 vehicle: int = 0) -> tuple[Disjunction, Disjunction]:
+    r"""The loiter circle after the last step outside axis-aligned rectangles (eqs. 7.4.9-7.4.10).
+
+    From the terminal state :math:`(x_T, y_T, \dot x_T, \dot y_T)` the UAV parks on the
+    right or the left circle tangent to its velocity, of radius :math:`c|v_T|`; its points
+    at the angles :math:`\theta_k = 2\pi k/N_P`, ``k = 1..N_P-1`` (the point at
+    :math:`\theta = 0` is :math:`p_T`), are linear in the terminal state (7.4.5-7.4.8,
+    :math:`s = 1` right, :math:`s = -1` left):
+
+    .. math::
+        x_\theta = x_T - s c\,\dot y_T(\cos\theta - 1) - s c\,\dot x_T\sin\theta, \qquad
+        y_\theta = y_T + s c\,\dot x_T(\cos\theta - 1) - s c\,\dot y_T\sin\theta,
+
+    and each must lie outside every rectangle, as in (4.4.10):
+    :math:`x_\theta \le x_{min} \lor x_\theta \ge x_{max} \lor y_\theta \le y_{min} \lor y_\theta \ge y_{max}`.
+    The printed :math:`v_T/F_c` is the constant ``c`` (:func:`uavtraj.coop.loiter.loiter_coefficient`),
+    which keeps the rows linear.  Enforce the pair with
+    :meth:`~uavtraj.milp.model.MilpBuilder.add_switched_disjunction`: its switch is the
+    :math:`b^{LR}` of 7.4.9-7.4.10 (0: right, 1: left) and the binaries of a group are
+    shared by both circles.
+
+    Parameters
+    ----------
+    rects : ndarray (B, 4)
+        ``[xmin, xmax, ymin, ymax]``, grown by the safety distance and the arc between two
+        samples (:func:`uavtraj.coop.loiter.arc_margin`) by the caller.
+    c : float
+        Loiter coefficient [s] (radius ``c |v_T|``).
+    n_points : int
+        Samples :math:`N_P` on the circle.
+    vehicle : int
+
+    Returns
+    -------
+    (right, left) : (Disjunction, Disjunction)
+        ``B (N_P - 1)`` groups each (rectangle-major), family ``"loiter"``.
+    """
+    rects = np.asarray(rects, dtype=float).reshape(-1, 4)
+    B = rects.shape[0]
+    th = 2.0 * np.pi * np.arange(1, n_points) / n_points
+    cm, sn = np.cos(th) - 1.0, np.sin(th)
+    z = lay.s[vehicle, -1]                                     # (x_T, y_T, vx_T, vy_T)
+    G = B * th.size
+    cols = np.broadcast_to(z, (G, 4, 4))
+    rhs = np.column_stack([np.repeat(rects[:, 0], th.size), -np.repeat(rects[:, 1], th.size),
+                           np.repeat(rects[:, 2], th.size), -np.repeat(rects[:, 3], th.size)])
+    key = np.column_stack([np.full(G, vehicle), np.full(G, lay.N), np.repeat(np.arange(B), th.size)])
+    out = []
+    for s in (1.0, -1.0):
+        ax = np.column_stack([np.ones_like(th), np.zeros_like(th), -s * c * sn, -s * c * cm])
+        ay = np.column_stack([np.zeros_like(th), np.ones_like(th), s * c * cm, -s * c * sn])
+        vals = np.tile(np.stack([ax, -ax, ay, -ay], axis=1), (B, 1, 1))
+        out.append(Disjunction("loiter", cols, vals, rhs, key))
+    return out[0], out[1]
 
 
 def waypoint_visits(b: MilpBuilder, lay: Layout, waypoints: np.ndarray, capability: np.ndarray,

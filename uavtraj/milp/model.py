@@ -22,10 +22,24 @@ can reach in ``i`` steps), the smallest valid constant of each row is
 computed by interval arithmetic (or given by the reachable-set ranges of
 :func:`uavtraj.milp.constraints.reach_ranges`).  A row with ``M_k <= 0`` always holds,
 so its whole group is dropped; a row that can never hold has its binary fixed to 1.
+:meth:`Disjunction.never_satisfied` finds the groups none of whose rows can hold, which
+make a model infeasible before it is solved.
 The thesis uses one constant for all rows (``Omega = 8e5`` to ``8e11``), which keeps
 every group; with ``Omega = 8e11`` against HiGHS' ``1e-6`` integrality tolerance a
 "binary" of ``1e-6`` moves a wall by 800 km, and without presolve (which tightens the
 constants from the bounds it derives) HiGHS then returns paths through the boxes.
+
+**Two configurations, one switch.**  :meth:`MilpBuilder.add_switched_disjunction` enforces
+the same groups in one of two configurations chosen by a single binary ``s`` (the right
+or the left loiter circle of eqs. 7.4.9-7.4.10): with shared binaries ``b_k``,
+
+.. math::
+    a^0_k \cdot z \le \beta^0_k + M_k b_k + O^0_k s, \qquad
+    a^1_k \cdot z \le \beta^1_k + M_k b_k + O^1_k (1 - s), \qquad
+    \sum_k b_k \le K - 1,
+
+where :math:`O^c_k` is the range of row ``k`` of configuration ``c`` over the bounds (it
+relaxes the row completely) and :math:`M_k = \max(O^0_k, O^1_k)`.
 
 Examples
 --------
@@ -47,7 +61,8 @@ import scipy.sparse as sp
 
 from ._highs import SparseMilp
 
-__all__ = ["MilpBuilder", "Disjunction", "BuiltDisjunction", "polygon_directions", "polygon_component_max"]
+__all__ = ["MilpBuilder", "Disjunction", "BuiltDisjunction", "BuiltSwitch", "polygon_directions",
+           "polygon_component_max"]
 
 
 def polygon_directions(n_sides: int) -> np.ndarray:
@@ -170,6 +185,18 @@ class Disjunction:
         best = self._m_term(self.m_best()) if self.m_slot is not None else 0.0
         return np.any(hi + best - self.rhs <= tol, axis=1)
 
+    def never_satisfied(self, lb: np.ndarray, ub: np.ndarray, tol: float = 1e-9) -> np.ndarray:
+        """Groups none of whose rows can hold for any ``z`` in the bounds (soft variables free) -> (G,).
+
+        One such group makes the model infeasible.  A row counts as impossible when its
+        smallest value exceeds its right-hand side by more than ``tol`` (the threshold at
+        which :meth:`MilpBuilder.add_disjunction` fixes a binary at 1).
+        """
+        lo, _ = self.row_range(lb, ub)
+        if self.m_slot is not None:
+            lo = lo + np.where(self.m_slot >= 0, np.minimum(self.m_coef, 0.0), 0.0)
+        return np.all(lo - self.rhs > tol, axis=1)
+
     def take(self, groups: np.ndarray) -> "Disjunction":
         """The sub-family of the given groups (int indices or a boolean mask)."""
         g = np.asarray(groups)
@@ -219,6 +246,32 @@ class BuiltDisjunction:
         val = np.ones(self.b.shape)
         val[np.arange(len(keep)), keep] = 0.0
         return self.b.ravel(), val.ravel()
+
+
+@dataclass
+class BuiltSwitch:
+    """The enforced part of a pair of :class:`Disjunction` configurations (see
+    :meth:`MilpBuilder.add_switched_disjunction`).
+
+    Attributes
+    ----------
+    specs : (Disjunction, Disjunction)
+        Configuration 0 (switch at 0) and configuration 1 (switch at 1).
+    groups : ndarray of int
+        Indices of the enforced groups.
+    switch : int
+        Column of the switch binary (-1 when no group is enforced: no switch was added).
+    b : ndarray of int, (len(groups), K)
+        Binary columns shared by the two configurations (1: the row is relaxed).
+    bigm : ndarray, (len(groups), K)
+        The constant ``M`` of each row.
+    """
+
+    specs: tuple[Disjunction, Disjunction]
+    groups: np.ndarray
+    switch: int
+    b: np.ndarray
+    bigm: np.ndarray
 
 
 def _take(d: Disjunction, g: np.ndarray) -> Disjunction:
@@ -286,6 +339,11 @@ class MilpBuilder:
         """Objective coefficients of all columns (a live array)."""
         return self._arrays()[2]
 
+    @property
+    def n_integer(self) -> int:
+        """Number of integer columns so far."""
+        return int(np.count_nonzero(self._arrays()[3]))
+
     # -- rows -------------------------------------------------------------------------
     def add_rows(self, cols, vals, lo=-np.inf, hi=np.inf) -> np.ndarray:
         """Add rows ``lo <= sum_l vals[r, l] x[cols[r, l]] <= hi``; ``cols, vals`` are (R, L)."""
@@ -304,7 +362,7 @@ class MilpBuilder:
 
     # -- disjunctions -----------------------------------------------------------------
     def add_disjunction(self, d: Disjunction, groups: np.ndarray | None = None, *,
-                        bigm: str | float = "tight") -> BuiltDisjunction:
+                        bigm: str | float = "tight", m_cols: np.ndarray | None = None) -> BuiltDisjunction:
         """Enforce groups of ``d`` with binaries (all groups when ``groups`` is None).
 
         Parameters
@@ -318,6 +376,12 @@ class MilpBuilder:
             ``"tight"``: per-row constants from the column bounds (groups that always
             hold are skipped, impossible rows get their binary fixed at 1); a number: that
             constant for every row and every group enforced, as in the thesis.
+        m_cols : ndarray of int (G, S), optional
+            Existing columns to use as the soft variables of the groups of ``d`` (one
+            row per group), created by the caller with their bounds and costs, e.g.
+            before the binaries.  The builder then creates no soft variable, and groups
+            it does not enforce add nothing to the objective offset (their columns are
+            the caller's).
         """
         G, K = d.shape
         if groups is None:
@@ -332,12 +396,18 @@ class MilpBuilder:
             keep = ~_take(d, sel).always_satisfied(lb, ub) if sel.size else np.zeros(0, bool)
             sel = sel[keep]
         rest = np.setdiff1d(np.arange(G), sel, assume_unique=True)
-        self.offset += float(np.sum(d.best_offset()[rest]))
+        if m_cols is None:
+            self.offset += float(np.sum(d.best_offset()[rest]))
         sub = _take(d, sel)
         S = d.n_soft
         Gs = sel.size
         b = self.add_vars((Gs, K), lb=0.0, ub=1.0, integer=True)
-        m = (self.add_vars((Gs, S), lb=0.0, ub=1.0, cost=sub.m_cost) if S else np.zeros((Gs, 0), dtype=np.int64))
+        if m_cols is not None:
+            m = np.asarray(m_cols, dtype=np.int64).reshape(G, S)[sel]
+        elif S:
+            m = self.add_vars((Gs, S), lb=0.0, ub=1.0, cost=sub.m_cost)
+        else:
+            m = np.zeros((Gs, 0), dtype=np.int64)
         lo, hi = sub.row_range(self.lb, self.ub)
         if S:
             c = sub.m_coef
@@ -366,6 +436,65 @@ class MilpBuilder:
         out = BuiltDisjunction(d, sel, b, m, M)
         self.built.append(out)
         return out
+
+    def add_switched_disjunction(self, d0: Disjunction, d1: Disjunction, *, tol: float = 0.0) -> BuiltSwitch:
+        r"""Enforce the groups of ``d0`` or those of ``d1``, chosen by one switch binary ``s``.
+
+        ``d0`` and ``d1`` are two configurations of the same ``G`` groups of ``K`` rows on
+        the same columns (the right and the left loiter circle of eqs. 7.4.9-7.4.10);
+        the binaries ``b`` of a group are shared by both, and one switch ``s`` serves all
+        groups:
+
+        .. math::
+            a^0_k z - O^0_k s - M_k b_k \le eta^0_k, \qquad
+            a^1_k z + O^1_k s - M_k b_k \le eta^1_k + O^1_k, \qquad
+            \sum_k b_k \le K - 1,
+
+        with :math:`O^c_k = \max(0, \max_z a^c_k z - eta^c_k)` over the column bounds and
+        :math:`M_k = \max(O^0_k, O^1_k)`.  A group one of whose rows holds over the whole
+        bounds (within ``tol``) in both configurations is dropped; no binary is fixed (check
+        :meth:`Disjunction.never_satisfied` of both configurations first).  Soft variables
+        are not supported.
+
+        Parameters
+        ----------
+        d0, d1 : Disjunction
+            Hard disjunctions of the same shape on the same columns.
+        tol : float
+            Tolerance of a row that always holds.
+
+        Returns
+        -------
+        BuiltSwitch
+            ``switch == -1`` when no group is enforced (no column was added).
+        """
+        if d0.m_slot is not None or d1.m_slot is not None:
+            raise ValueError("add_switched_disjunction takes hard disjunctions (no soft variables)")
+        if d0.cols.shape != d1.cols.shape or not np.array_equal(d0.cols, d1.cols):
+            raise ValueError("the two configurations must hold the same groups on the same columns")
+        G, K = d0.shape
+        L = d0.cols.shape[2]
+        lb, ub = self.lb, self.ub
+        hi0 = d0.row_range(lb, ub)[1] - d0.rhs
+        hi1 = d1.row_range(lb, ub)[1] - d1.rhs
+        keep = ~np.any((hi0 <= tol) & (hi1 <= tol), axis=1)
+        sel = np.flatnonzero(keep)
+        Gs = sel.size
+        if not Gs:
+            return BuiltSwitch((d0, d1), sel, -1, np.zeros((0, K), dtype=np.int64), np.zeros((0, K)))
+        s = int(self.add_vars(1, lb=0.0, ub=1.0, integer=True)[0])
+        b = self.add_vars((Gs, K), lb=0.0, ub=1.0, integer=True)
+        hi0, hi1 = hi0[sel], hi1[sel]
+        M = np.maximum(np.maximum(hi0, hi1), 0.0)
+        O0, O1 = np.maximum(hi0, 0.0), np.maximum(hi1, 0.0)
+        z = d0.cols[sel].reshape(Gs * K, L)
+        cols = np.column_stack([z, np.full(Gs * K, s), b.reshape(-1)])
+        self.add_rows(cols, np.column_stack([d0.vals[sel].reshape(Gs * K, L), -O0.reshape(-1), -M.reshape(-1)]),
+                      hi=d0.rhs[sel].reshape(-1))
+        self.add_rows(cols, np.column_stack([d1.vals[sel].reshape(Gs * K, L), O1.reshape(-1), -M.reshape(-1)]),
+                      hi=(d1.rhs[sel] + O1).reshape(-1))
+        self.add_rows(b, 1.0, hi=K - 1.0)
+        return BuiltSwitch((d0, d1), sel, s, b, M)
 
     # -- output -----------------------------------------------------------------------
     def build(self) -> SparseMilp:
