@@ -163,3 +163,16 @@ def test_config_validation():
     # the corrected conflict radius (7.3) with the printed r_max = v_max^2 / F_c
     assert np.isclose(CFG.r_max(LIM), 30.0 * 0.3 / np.cos(np.pi / 16))
     assert np.isclose(CFG.conflict_radius(LIM), CFG.horizon * CFG.dt * CFG.v_bound(LIM) + 2 * CFG.r_max(LIM))
+
+
+def test_the_trajectory_milp_is_built_by_uavtraj_milp():
+    """One MILP layer: the cooperative package adds no rows and no binaries of its own (7.4 on uavtraj.milp)."""
+    from pathlib import Path
+
+    import uavtraj.coop
+
+    pkg = Path(uavtraj.coop.__file__).parent
+    assert not (pkg / "_milp.py").exists()
+    for f in pkg.glob("*.py"):
+        text = f.read_text()
+        assert "add_rows(" not in text and "integer=True" not in text and "Disjunction(" not in text, f.name

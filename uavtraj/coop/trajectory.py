@@ -55,7 +55,7 @@ True
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from typing import Any, Sequence
 
 import numpy as np
@@ -65,7 +65,6 @@ from ..milp import constraints as C
 from ..milp._highs import SolverOptions, solve
 from ..milp.model import Disjunction, MilpBuilder
 from .loiter import (
-    SIDES,
     arc_margin,
     conflict_radius,
     loiter_box,
