@@ -33,7 +33,7 @@ solve gives no acceptable solution within its budget — the deadline :math:`\de
 the UAV keeps the rest of its previous plan, :math:`\mathcal D_{i,t+1} = \mathcal D_{i,t}\setminus p_{i,t}`
 (the *safe rescue plan*): every other UAV planned around it, so it stays collision free.
 The budget is a branch-and-bound node limit (deterministic, so a seeded mission is
-reproducible) and a wall-clock limit as a backstop.
+reproducible) and, when ``time_limit`` is set, a wall-clock limit as a backstop.
 
 The MILP works in km, km/s and km/s^2 (the families hold in any unit of length);
 :func:`solve_plan` converts at its edges: states come in and plans store positions [km]
