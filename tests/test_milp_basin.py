@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from uavtraj.errors import ScenarioError
-from uavtraj.milp.basin import one_norm_basin
+from uavtraj.milp.basin import basin_trap, one_norm_basin, one_norm_distance
 from uavtraj.milp.examples import example_2
 from uavtraj.milp.fixed import threat_rects
 
@@ -43,6 +43,58 @@ def test_example_2_with_closed_boundaries_the_pass_is_round_the_west_corners():
     b = one_norm_basin([72.5, 100.0], g, R, closed=True)
     assert b.level == pytest.approx(230.0, abs=0.5 + 1e-9)
     assert b.floor == pytest.approx(97.5, abs=0.25 + 1e-9)
+
+
+def _example_2_run(ends: np.ndarray, n: int = 5) -> tuple[np.ndarray, np.ndarray]:
+    """Straight flights from Example 2's starts to ``ends`` [km], ``n`` samples 100 s apart."""
+    sc = example_2()
+    P = np.stack([np.linspace(np.array(v.start[:2]), e, n) for v, e in zip(sc.vehicles, ends)])
+    return P, 100.0 * np.arange(n)
+
+
+def test_basin_trap_of_the_example_2_pocket_and_the_climb_still_needed():
+    # UAV1 ends at (72.5, 102.5), phi = 97.5 + 2.5 = 100, UAV2 at (60, 110), phi = 110 + 10 = 120: both in the
+    # pocket (pass 135), climbs 35 and 15 km; UAV3 at (160, 100), phi = 10, in no basin.  Depth 37.5 km over a
+    # 3 km look-ahead: 12.5.  Below the pass: UAV1 at its fourth sample, (56.875, 79.375), phi = 113.125 + 20.625
+    # = 133.75 (t = 300 s); UAV2's phi falls linearly from 180 to 120 and is 135 (not below) at the fourth, so
+    # t = 400 s.  With the seams closed the way out is round the west corners: 230 km (+ 0.5 on the grid).
+    R, g = _example_2_boxes()
+    P, t = _example_2_run(np.array([[72.5, 102.5], [60.0, 110.0], [160.0, 100.0]]))
+    trap = basin_trap(P, t, [False, False, False], g, R, 3.0)
+    assert trap.held == (0, 1)
+    assert trap.climbs.tolist() == pytest.approx([35.0, 15.0], abs=1e-9)
+    assert trap.basin.floor == pytest.approx(97.5) and trap.basin.level == pytest.approx(135.0)
+    assert trap.basin.floor_point.tolist() == pytest.approx([72.5, 100.0])
+    assert trap.basin.depth == pytest.approx(37.5) and trap.depth_ratio == pytest.approx(12.5)
+    assert trap.entry_times.tolist() == [300.0, 400.0]
+    assert trap.closed_level == pytest.approx(230.0, abs=0.5 + 1e-9) and trap.through_seams
+    # an arrived UAV is not held, whatever its last position
+    assert basin_trap(P, t, [True, False, False], g, R, 3.0).held == (1,)
+    assert basin_trap(P, t, [True, True, True], g, R, 3.0) is None
+
+
+def test_basin_trap_is_none_when_no_uav_ends_in_a_basin():
+    R, g = _example_2_boxes()
+    P, t = _example_2_run(np.array([[160.0, 100.0], [10.0, 120.0], [150.0, 150.0]]))
+    assert basin_trap(P, t, [False, False, False], g, R, 3.0) is None
+
+
+@pytest.mark.parametrize("kw,field", [({"look_ahead": 0.0}, "look_ahead"), ({"t": [0.0, 1.0]}, "t"),
+                                      ({"positions": np.zeros((3, 5))}, "positions")])
+def test_basin_trap_rejects_bad_input(kw, field):
+    R, g = _example_2_boxes()
+    P, t = _example_2_run(np.array([[72.5, 102.5], [60.0, 110.0], [160.0, 100.0]]))
+    args = {"positions": P, "t": t, "reached": [False] * 3, "goal": g, "rects": R, "look_ahead": 3.0, **kw}
+    with pytest.raises(ScenarioError) as e:
+        basin_trap(**args)
+    assert e.value.field == field
+
+
+def test_one_norm_distance_is_the_printed_cost():
+    # Example 2's starts (10, 10), (10, 120), (10, 180) and goal (170, 100): 160 + 90, 160 + 20, 160 + 80
+    sc = example_2()
+    phi = one_norm_distance([v.start[:2] for v in sc.vehicles], sc.vehicles[0].goal[:2])
+    assert phi.tolist() == [250.0, 180.0, 240.0]
 
 
 def test_a_point_above_the_pass_is_in_no_basin():

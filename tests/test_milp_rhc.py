@@ -155,49 +155,95 @@ def test_turn_rate_as_lateral_acceleration():
     assert turn_accel_limit(Vehicle((0, 0, 0), (1, 0, 0), a_max=7.0)) == 7.0
 
 
-def test_close_approach_is_reported_only_inside_the_collision_distance():
-    import types
-
-    from uavtraj.reproduce.ch4_milp import _close_approach
+def test_closest_approach_counts_the_rescues_that_led_to_it():
+    from uavtraj.milp import closest_approach
 
     t = np.arange(5.0)
     a = np.column_stack([t, np.zeros(5)])
-    for gap, expect in ((0.6, "0.60 km"), (1.2, None)):
+    rescue = [False, True, True, False]
+    for gap in (0.6, 1.2):
         b = np.column_stack([t[::-1], np.full(5, gap)])          # head-on, gap km apart at the crossing
-        res = types.SimpleNamespace(positions=np.stack([a, b]), active=np.ones((2, 5), bool), t=t,
-                                    step_status=np.array(["optimal", "rescue", "rescue", "optimal"], dtype=object),
-                                    config=RhcConfig(horizon=5, dt=1.0))
-        out = _close_approach(res, 1.0)
-        if expect is None:
-            assert out is None
-        else:   # closest at t = 2 (x = 2 for both), reached by steps 0 and 1, of which step 1 was a rescue
-            assert expect in out and "t = 2 s" in out and "1 of the 20 steps" in out
+        c = closest_approach(np.stack([a, b]), np.ones((2, 5), bool), t, rescue)
+        # closest at t = 2 (x = 2 for both), reached by steps 0 and 1, of which step 1 was a rescue
+        assert c.distance == pytest.approx(gap) and c.pair == (0, 1) and c.time == 2.0
+        assert (c.steps_before, c.rescues_before, c.window) == (2, 1, 20)
+    # an arrived UAV waits at its goal and does not count: B lands at t = 1, so the closest is before that
+    # (t = 1: A at x = 1, B at x = 3, 2 km along and 0.6 km across)
+    active = np.ones((2, 5), bool)
+    active[1, 2:] = False
+    c = closest_approach(np.stack([a, np.column_stack([t[::-1], np.full(5, 0.6)])]), active, t, rescue)
+    assert c.distance == pytest.approx(np.hypot(2.0, 0.6)) and c.time == 1.0 and c.rescues_before == 0
+    active[1, :] = False
+    assert closest_approach(np.stack([a, a]), active, t) is None
 
 
-def test_basin_note_names_the_example_2_pocket_and_the_climb_still_needed():
+def test_closest_approach_of_a_run_names_the_pair_and_the_collision_distance():
     import types
 
     from uavtraj.milp.examples import example_2
-    from uavtraj.reproduce.ch4_milp import _basin_data, _basin_note, _end_basins, _held
+    from uavtraj.reproduce.ch4_milp import _closest
+
+    t = np.arange(5.0)
+    a = np.column_stack([t, np.zeros(5)])
+    b = np.column_stack([t[::-1], np.full(5, 0.6)])
+    far = np.column_stack([t, np.full(5, 50.0)])
+    res = types.SimpleNamespace(positions=np.stack([a, far, b]), active=np.ones((3, 5), bool), t=t,
+                                step_status=np.array(["optimal", "rescue", "rescue", "optimal"], dtype=object),
+                                vehicles=[0, 1, 2], config=RhcConfig.table_4_1())
+    c = _closest(example_2(), res)
+    assert c["pair"] == ["UAV1", "UAV3"] and c["distance"] == pytest.approx(0.6) and c["d_col"] == 1.0
+    assert (c["time"], c["steps_before"], c["rescues_before"]) == (2.0, 2, 1)
+
+
+def test_u_turn_at_the_minimum_speed_is_longer_than_a_plan():
+    # half a circle of radius v^2 / a = 100^2 / 10 = 1000 m at 100 m/s: pi * 1000 / 100 = 31.4 s > 10 s
+    from uavtraj.milp import u_turn_time
+    from uavtraj.milp.examples import example_2
+
+    v = example_2().vehicles[0]
+    assert u_turn_time(v.v_min, turn_accel_limit(v)) == pytest.approx(np.pi * 10.0)
+    with pytest.raises(ScenarioError):
+        u_turn_time(0.0, 10.0)
+
+
+def test_late_arrivals_are_the_arrivals_after_a_long_flight():
+    from uavtraj.milp import late_arrivals
+
+    reached = np.array([True, True, False, True, True])
+    ft = np.array([1500.0, 1500.5, 4000.0, 3900.0, 300.0])
+    assert late_arrivals(reached, ft, 1500.0).tolist() == [1, 3]   # 1500 s itself is not late; a failure is not
+    assert late_arrivals(reached, ft, 4000.0).size == 0
+    with pytest.raises(ScenarioError):
+        late_arrivals(reached, ft[:3], 1500.0)
+
+
+def test_basin_numbers_name_the_example_2_pocket_and_the_climb_still_needed():
+    import types
+
+    from uavtraj.milp import basin_trap
+    from uavtraj.milp.examples import example_2
+    from uavtraj.reproduce.ch4_milp import _basin_data, _end_basins, _held, _trap_numbers
 
     sc = example_2()
     rects = threat_rects(sc, 1.1)
     # UAV1 and UAV2 end in the pocket, at phi = 100 and 120 km (pass 135: climbs 35 and 15 km); UAV3 at
     # (160, 100), phi = 10, in no basin
     ends = np.array([[72.5, 102.5], [60.0, 110.0], [160.0, 100.0]])
-    n = 3
-    P = np.stack([np.linspace(np.array(v.start[:2]), e, n) for v, e in zip(sc.vehicles, ends)])
+    P = np.stack([np.linspace(np.array(v.start[:2]), e, 3) for v, e in zip(sc.vehicles, ends)])
     res = types.SimpleNamespace(positions=P, reached=np.array([False, False, False]), t=np.array([0.0, 100.0, 200.0]))
     basins = _end_basins(sc, res, rects)
-    held = _held(res, basins)
-    assert held == [0, 1]
-    note = _basin_note(sc, res, basins, held, rects, 3.0, 10.0)
-    assert "floor is phi = 97.5 km at (72.5, 100.0)" in note
-    assert "phi = 135.0 km" in note and "a depth of 37.5 km, 12.5 times the 3 km" in note
-    assert "UAV1 35.0 km, UAV2 15.0 km" in note and "UAV3" not in note.split("needed is")[1].split(".")[0]
-    assert "U-turn at the minimum speed takes 31 s" in note    # pi * 100 m/s / 10 m/s^2
-    d = _basin_data(basins, held)
-    assert d["basin_level"] == 135.0 and d["basin_mask"].shape == (len(d["basin_xs"]), len(d["basin_ys"]))
+    trap = basin_trap(P, res.t, res.reached, sc.vehicles[0].goal[:2], rects, 3.0, ends=basins)
+    assert list(trap.held) == _held(res, basins) == [0, 1]
+    d = _trap_numbers(sc, trap, [v.name for v in sc.vehicles], 10.0)
+    assert d["held"] == ["UAV1", "UAV2"] and d["climbs"] == pytest.approx([35.0, 15.0])
+    assert d["floor"] == 97.5 and d["floor_point"] == [72.5, 100.0] and d["level"] == 135.0
+    assert d["depth"] == 37.5 and d["depth_ratio"] == pytest.approx(12.5) and d["look_ahead"] == 3.0
+    assert sorted(map(tuple, d["passes"])) == [(97.5, 37.5), (97.5, 162.5)] and d["through_seams"]
+    assert d["start_phi"] == [250.0, 180.0, 240.0] and d["entry_times"] == [200.0, 200.0]
+    assert d["uturn_s"] == pytest.approx(31.4159, abs=1e-4)    # pi * 100 m/s / 10 m/s^2
+    json.dumps(d, allow_nan=False)                               # the cache stores it as JSON
+    b = _basin_data(basins, _held(res, basins))
+    assert b["basin_level"] == 135.0 and b["basin_mask"].shape == (len(b["basin_xs"]), len(b["basin_ys"]))
 
 
 def test_basin_figure_shades_the_basin_and_marks_floor_and_passes():
@@ -226,21 +272,27 @@ def test_basin_figure_shades_the_basin_and_marks_floor_and_passes():
     assert "nothing holds them" in ax.texts[0].get_text()
 
 
-def test_frozen_basin_note_for_the_dynamic_three_uav_case():
+def test_frozen_basin_of_the_dynamic_three_uav_case():
     import types
 
     from uavtraj.milp.examples import example_2
-    from uavtraj.reproduce.ch4_milp import _frozen_basin_note
+    from uavtraj.reproduce.ch4_milp import _frozen_basin
 
     # squares of half-width R: (100,100) -> [75,125]^2, (50,45) -> [25,75]x[20,70], (125,65) -> [100,150]x[40,90]:
     # floor phi = 95 at (75,100); out through the 5 km gap y in (70,75) and down to the corner (100,40):
     # phi = 70 + 60 = 130 (north: (100,160)); depth 35 km against 300 m/s x 25 s = 7.5 km
     P = np.array([[[10.0, 10.0], [170.0, 100.0]], [[10.0, 120.0], [75.0, 110.0]], [[10.0, 180.0], [170.0, 100.0]]])
-    res = types.SimpleNamespace(positions=P, reached=np.array([True, False, True]))
-    note = _frozen_basin_note(example_2(), res, RhcConfig.table_4_2(dt=5.0, horizon=5))
-    assert "half-width R;" in note and "floor phi = 95.0 km at (75.0, 100.0)" in note
-    assert "phi = 130.0 km at (100.0, 40.0) and (100.0, 160.0) km" in note
-    assert "a depth of 35.0 km, 4.7 times the 7.5 km a 25 s plan" in note
+    res = types.SimpleNamespace(positions=P, reached=np.array([True, False, True]), t=np.array([0.0, 25.0]),
+                                vehicles=[0, 1, 2])
+    cfg = RhcConfig.table_4_2(dt=5.0, horizon=5)
+    f = _frozen_basin(example_2(), res, cfg)
+    assert f["held"] == ["UAV2"] and f["dynamic_scale"] == 1.0
+    assert f["floor"] == 95.0 and f["floor_point"] == [75.0, 100.0] and f["level"] == 130.0
+    assert sorted(map(tuple, f["passes"])) == [(100.0, 40.0), (100.0, 160.0)]
+    assert f["depth"] == 35.0 and f["look_ahead"] == 7.5 and f["horizon_s"] == 25.0
+    assert f["depth_ratio"] == pytest.approx(35.0 / 7.5)
+    res.positions = np.full(P.shape, [170.0, 100.0])             # every UAV at the goal: no basin
+    assert _frozen_basin(example_2(), res, cfg) is None
 
 
 def test_erratum_rests_on_uav1_alone_when_the_budgeted_fleet_left_the_basin():
@@ -255,10 +307,12 @@ def test_erratum_rests_on_uav1_alone_when_the_budgeted_fleet_left_the_basin():
     t = np.array([0.0, 100.0, 200.0])
     alone = types.SimpleNamespace(positions=np.stack([np.linspace(sc.vehicles[0].start[:2], (72.5, 102.5), 3)]),
                                   reached=np.array([False]), t=t)
-    fleet = types.SimpleNamespace(counts=lambda: {"optimal": 5, "node_limit": 7, "time_limit": 0, "rescue": 0},
-                                  steps=[None] * 12)
-    notes, data, status, cause = _alone_erratum(sc, fleet, alone, rects, 3.0, 10.0, True)
+    trap, data, status, cause = _alone_erratum(sc, alone, rects, 3.0, True)
     assert status == "erratum" and "holds UAV1" in cause and "37.5 km deep" in cause and "all three arrive" in cause
-    assert "7 of 12" in notes[0] and "holds UAV1 alone" in notes[1] and data["basin_level"] == pytest.approx(135.0)
+    assert trap.held == (0,) and trap.climbs.tolist() == [35.0] and trap.basin.depth == pytest.approx(37.5)
+    assert data["basin_level"] == pytest.approx(135.0)
     alone.positions = np.stack([np.linspace(sc.vehicles[0].start[:2], (160.0, 100.0), 3)])   # in no basin
-    assert _alone_erratum(sc, fleet, alone, rects, 3.0, 10.0, True) is None
+    assert _alone_erratum(sc, alone, rects, 3.0, True) is None
+    alone.positions = np.stack([np.linspace(sc.vehicles[0].start[:2], (72.5, 102.5), 3)])
+    alone.reached = np.array([True])                                                          # arrived
+    assert _alone_erratum(sc, alone, rects, 3.0, True) is None

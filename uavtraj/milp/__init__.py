@@ -6,8 +6,10 @@
 * :class:`TrajectoryProblem` — the model itself (constraint families in
   :mod:`uavtraj.milp.constraints`), solved by HiGHS' MILP solver or by the disjunctive
   branch and bound of :mod:`uavtraj.milp.disjunctive`;
-* :func:`one_norm_basin` — how far the printed 1-norm cost must rise before a UAV can
-  leave a pocket among boxes (why Example 2's look-ahead is trapped).
+* :func:`one_norm_basin`, :func:`basin_trap` — how far the printed 1-norm cost must rise
+  before a UAV can leave a pocket among boxes (why Example 2's look-ahead is trapped);
+* :func:`closest_approach`, :func:`late_arrivals`, :func:`u_turn_time` — numbers of a
+  receding-horizon run (:mod:`uavtraj.milp.metrics`).
 """
 
 from typing import TYPE_CHECKING
@@ -16,16 +18,19 @@ from .._lazy import lazy_exports
 
 if TYPE_CHECKING:  # imported on first use (see uavtraj._lazy)
     from ._highs import SolveOutcome, SolverOptions, SparseMilp, solve
-    from .basin import Basin, one_norm_basin
+    from .basin import Basin, BasinTrap, basin_trap, one_norm_basin, one_norm_distance
     from .examples import example_1, example_2
     from .fixed import (FixedHorizonConfig, FixedHorizonPlan, MinimumHorizon, Mission, compare_formulations,
                         minimum_horizon, plan_fixed_horizon, threat_rects)
+    from .metrics import ClosestApproach, closest_approach, late_arrivals, u_turn_time
     from .model import Disjunction, MilpBuilder
     from .problem import ProblemSolution, TrajectoryProblem
     from .rhc import RecedingHorizonPlanner, RhcConfig, RhcResult, StepRecord, plan_receding, turn_accel_limit
 
 __all__ = [
     "Basin",
+    "BasinTrap",
+    "ClosestApproach",
     "Disjunction",
     "FixedHorizonConfig",
     "FixedHorizonPlan",
@@ -41,16 +46,21 @@ __all__ = [
     "SparseMilp",
     "StepRecord",
     "TrajectoryProblem",
+    "basin_trap",
+    "closest_approach",
     "compare_formulations",
     "example_1",
     "example_2",
+    "late_arrivals",
     "minimum_horizon",
     "one_norm_basin",
+    "one_norm_distance",
     "plan_fixed_horizon",
     "plan_receding",
     "solve",
     "threat_rects",
     "turn_accel_limit",
+    "u_turn_time",
 ]
 
 __getattr__, __dir__ = lazy_exports(__name__, __file__)

@@ -29,7 +29,11 @@ between boxes may be missed (the pass level is then an upper bound).  The grid s
 boxes, point and goal with a margin: outside it, clamping a path back to the grid's edge
 lowers ``phi``, so no path around the outside has a lower pass.
 
-Units: km throughout.
+:func:`basin_trap` applies this to a run: the deepest basin in which vehicles end
+without arriving, the climb each of them still needs, and when they first went below its
+pass.
+
+Units: km throughout (times in s).
 
 Examples
 --------
@@ -41,19 +45,29 @@ to the corner at (0, 0) or (0, 10), 20 km from the goal.
 >>> b = one_norm_basin([7.0, 5.0], [15.0, 5.0], rects, resolution=0.5)
 >>> float(b.floor), float(b.level), float(b.depth)
 (7.0, 20.0, 13.0)
+
+A vehicle that flew from (-3, 12) (``phi`` = 25 km) into the notch and stopped at
+(7, 5) (``phi`` = 8 km) without arriving, with a plan that sees 2 km ahead: it went below
+the pass at its second sample, must still climb 12 km, and the basin is 6.5 times as deep
+as the look-ahead.
+
+>>> P = np.array([[[-3.0, 12.0], [2.0, 5.0], [7.0, 5.0]]])
+>>> trap = basin_trap(P, [0.0, 10.0, 20.0], [False], [15.0, 5.0], rects, 2.0, resolution=0.5)
+>>> trap.held, trap.climbs.tolist(), float(trap.depth_ratio), trap.entry_times.tolist()
+((0,), [12.0], 6.5, [10.0])
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Sequence
 
 import numpy as np
 
 from ..errors import ScenarioError
 from .costtogo import push_outside
 
-__all__ = ["Basin", "one_norm_basin"]
+__all__ = ["Basin", "BasinTrap", "basin_trap", "one_norm_basin", "one_norm_distance"]
 
 
 @dataclass(frozen=True)
@@ -237,3 +251,129 @@ def _passes(lab: np.ndarray, inner: int, outer: int, at_level: np.ndarray, X: np
     near_out = np.any([n == outer for n in nbrs], axis=0)
     sel = at_level & near_in & near_out
     return np.column_stack([X[sel], Y[sel]])
+
+
+def one_norm_distance(points: Any, goal: Any) -> np.ndarray:
+    """The printed cost's 1-norm ``phi = |x - x_f| + |y - y_f|`` of points to the goal (4.8.29) [km].
+
+    Parameters
+    ----------
+    points : array_like (..., 2)
+        Positions [km].
+    goal : array_like (2,)
+        Goal [km].
+
+    Returns
+    -------
+    ndarray (...)
+        ``phi`` of each point [km].
+
+    Examples
+    --------
+    >>> one_norm_distance([[10.0, 10.0], [10.0, 180.0]], [170.0, 100.0]).tolist()
+    [250.0, 240.0]
+    """
+    P = np.asarray(points, dtype=float)
+    return np.abs(P[..., :2] - np.asarray(goal, dtype=float)[:2]).sum(axis=-1)
+
+
+@dataclass(frozen=True)
+class BasinTrap:
+    """The deepest 1-norm basin that holds vehicles of a run at its end (:func:`basin_trap`).
+
+    Attributes
+    ----------
+    basin : Basin
+        The deepest of the held vehicles' basins (its floor, pass level, passes, depth).
+    held : tuple of int
+        Vehicles that did not arrive and end below the pass of their basin.
+    climbs : ndarray (len(held),)
+        Rise in ``phi`` each held vehicle still needs from where it ends [km]
+        (:attr:`Basin.climb` of its own basin).
+    look_ahead : float
+        Distance a plan can fly, ``v_max N dt`` [km].
+    closed_level : float
+        Pass level from the basin's floor with the boxes' boundaries closed, so that no path
+        follows a zero-width seam where two boxes touch [km].
+    entry_times : ndarray (len(held),)
+        First time at which each held vehicle is below ``basin.level`` [s] (nan: never).
+    resolution : float
+        Grid spacing of the basins [km].
+    """
+
+    basin: Basin
+    held: tuple[int, ...]
+    climbs: np.ndarray
+    look_ahead: float
+    closed_level: float
+    entry_times: np.ndarray
+    resolution: float
+
+    @property
+    def depth_ratio(self) -> float:
+        """Depth of the basin over the look-ahead: how many plans' reach the climb out is."""
+        return float(self.basin.depth / self.look_ahead)
+
+    @property
+    def through_seams(self) -> bool:
+        """Whether the lowest way out follows seams: closing them raises the pass by over 4 grid spacings."""
+        return bool(self.closed_level > self.basin.level + 4.0 * self.resolution)
+
+
+def basin_trap(positions: Any, t: Any, reached: Any, goal: Any, rects: Any, look_ahead: float, *,
+               ends: Sequence[Basin] | None = None, resolution: float = 0.25) -> BasinTrap | None:
+    """The deepest 1-norm basin in which vehicles of a run end without arriving.
+
+    Parameters
+    ----------
+    positions : array_like (V, T, 2)
+        Trajectories [km], sampled at ``t``.
+    t : array_like (T,)
+        Sample times [s].
+    reached : array_like of bool (V,)
+        Whether each vehicle arrived.
+    goal : array_like (2,)
+        The common goal [km].
+    rects : array_like (B, 4)
+        Boxes ``[xmin, xmax, ymin, ymax]`` [km].
+    look_ahead : float
+        Distance a plan can fly, ``v_max N dt`` [km].
+    ends : sequence of Basin, optional
+        :func:`one_norm_basin` of each vehicle's last position, when already computed
+        (with the same ``rects`` and ``resolution``).
+    resolution : float
+        Grid spacing [km].
+
+    Returns
+    -------
+    BasinTrap or None
+        None when every vehicle arrived or ends in no basin.
+
+    Raises
+    ------
+    ScenarioError
+        For a look-ahead that is not a positive distance, or bad input to
+        :func:`one_norm_basin`.
+    """
+    if not (isinstance(look_ahead, (int, float)) and np.isfinite(look_ahead) and look_ahead > 0):
+        raise ScenarioError(f"must be a distance > 0 [km], got {look_ahead!r}", "look_ahead")
+    P = np.asarray(positions, dtype=float)
+    if P.ndim != 3 or P.shape[2] < 2:
+        raise ScenarioError(f"must have the shape (vehicles, samples, 2), got {P.shape}", "positions")
+    times = np.asarray(t, dtype=float).reshape(-1)
+    if times.shape != (P.shape[1],):
+        raise ScenarioError(f"must have one time per sample ({P.shape[1]}), got {times.shape[0]}", "t")
+    done = np.asarray(reached, dtype=bool).reshape(-1)
+    if ends is None:
+        ends = [one_norm_basin(P[k, -1, :2], goal, rects, resolution=resolution) for k in range(P.shape[0])]
+    held = tuple(k for k, b in enumerate(ends) if b.climb > 0.0 and not done[k])
+    if not held:
+        return None
+    deep = ends[max(held, key=lambda k: ends[k].depth)]
+    closed = one_norm_basin(deep.floor_point, goal, rects, resolution=resolution, closed=True)
+    entry = []
+    for k in held:
+        below = np.flatnonzero(one_norm_distance(P[k], goal) < deep.level)
+        entry.append(float(times[below[0]]) if below.size else float("nan"))
+    return BasinTrap(deep, held, np.array([ends[k].climb for k in held]), float(look_ahead), float(closed.level),
+                     np.array(entry), float(resolution))

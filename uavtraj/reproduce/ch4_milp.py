@@ -13,9 +13,11 @@ from typing import Any
 
 import numpy as np
 
-from ..milp.basin import one_norm_basin
+from .._atomic import jsonable
+from ..milp.basin import BasinTrap, basin_trap, one_norm_basin, one_norm_distance
 from ..milp.examples import example_1, example_2
 from ..milp.fixed import FixedHorizonConfig, compare_formulations, minimum_horizon, plan_fixed_horizon, threat_rects
+from ..milp.metrics import closest_approach, late_arrivals, u_turn_time
 from ..milp.rhc import NODE_BUDGET, RhcConfig, RhcResult, plan_receding, turn_accel_limit
 from ..plotting import ch4 as plots
 from ..risk import overall_risk
@@ -57,8 +59,10 @@ EX2_NODE_LIMIT = NODE_BUDGET
 #: 4.12: success rate of the 100 random scenarios and the thesis' per-step limit [s] (CPLEX, real time).
 EX12_SUCCESS_THESIS = 0.99
 EX12_TIME_LIMIT = 1.5
-#: 4.12: our per-step work budget instead (node LPs of the disjunctive search; deterministic).
+#: 4.12: the per-step work budget in its place (node LPs of the disjunctive search; deterministic).
 EX12_NODE_LIMIT = NODE_BUDGET
+#: 4.12: an arrival after this flight time [s] counts as one after a long loiter (the page counts them).
+EX12_LATE_AFTER = 1500.0
 #: 4.12: simulated time a random scenario may take to arrive [s].  The thesis prints no limit and
 #: lets a UAV loiter "in order to find a safe path" (its scenario 24); 4000 s is 1.8 times the
 #: straight 226 km at the minimum speed of 100 m/s.
@@ -193,32 +197,21 @@ def ex_4_9(profile: str) -> Result:
             rows.append({"case": case, "dt": dt, "N_min": r["N_min"], "N_min_thesis": EX1_NMIN_THESIS[case],
                          "proven": r["proven"], "solve_time": r["search_time"],
                          "trials": "; ".join(f"N={t['N']}: {t['status']}" for t in r["trials"])})
+    data["node_limit"] = EX1_NODE_LIMIT
     notes = [
-        "Costs are eq. 4.8.30 in the thesis' units (metres, m/s^2) with weights the thesis does not print for "
-        "Example 1: q = (1, 1, 0, 0) (positions only, no velocities), r = (1, 1) and p = (100, 100, 0, 0) (the final "
-        "position weighted 100), N_C = 20 as in Table 4.1. With them the three printed costs (3,013,492.086; "
-        "2,691,453.035; 2,953,218.281) and the speed at the goal (203.4341 m/s) are reproduced to a relative 1e-8, "
-        "the LP tolerances of two solvers. With the all-ones weights of Tables 4.1-4.2 they are not: for p <= q "
-        "componentwise the optimum cannot fall as N grows (cut an N+1 plan at step N), while the printed cost falls "
-        "from N = 120 to 130 (derivation verdict '4.9 (Example 1, costs)').",
-        "Each plan is solved to a zero relative gap by the exact disjunctive branch and bound with HiGHS LPs, within a "
-        f"budget of {EX1_NODE_LIMIT:,} nodes and no wall-clock limit; status 'optimal' means the gap was proved.",
-        "N_min is the smallest horizon whose final position can be fixed at the goal, found by bisection with "
-        "feasibility MILPs; 'proven' means N_min - 1 was proven infeasible. The thesis increased N by hand and reports "
-        "the first horizon whose plan reached (130, 155); ours are the exact minima of the same constraints, so every "
-        "row with N >= N_min reaches and every row below it does not.",
-        "'reached' means a step of the cost-optimal plan comes within 1 m of the goal; with the final position "
-        "weighted 100 the optimal plans at N = 130 and 155 end exactly on it.",
-        "Example 1 is mirror-symmetric about y = 14 km (start, goal, boxes, polygons and cost), so passing above and "
-        "below cost exactly the same: the thesis' explanation that the states in the cost make 'below' cheaper does not "
-        "hold. The forced-side rows solve both and show equal costs; which side an unforced solve takes is a tie "
-        "broken by the solver.",
-        "The formulation rows compare the solvers on one box at N = 60 x 2 s with the all-ones weights of Table 4.1; "
-        "each solve has the same node budget and no wall-clock limit.",
+        "The cost weights q = (1, 1, 0, 0), r = (1, 1) and p = (100, 100, 0, 0) are inferred: the thesis does not print "
+        "them for Example 1 (derivation verdict '4.9 (Example 1, costs)').",
+        "N_min is the exact minimum horizon of the constraints (bisection with feasibility MILPs), not the first "
+        "horizon that worked when the thesis increased N by hand.",
+        "Which side of the box an unforced plan passes is a tie broken by the solver: Example 1 is mirror-symmetric "
+        "about y = 14 km.",
     ]
     if quick:
         notes.insert(0, "Quick profile: one box only, with 2 s steps (N halved) instead of 1 s, so the rows only "
                         "approximate the thesis; the three-box case (figs. 4.5-4.7) is solved in the full profile.")
+    else:
+        notes.append("The formulation rows use the all-ones weights of Table 4.1, not the inferred weights of the "
+                     "other rows.")
     cost_rows = [r for r in rows if r.get("cost_thesis") and r.get("cost") is not None]
     dev = max((abs(r["cost"] / r["cost_thesis"] - 1.0) for r in cost_rows), default=float("nan"))
     cause = (f"costs within a relative {dev:.1e} of the printed ones with the weights q = (1, 1, 0, 0), r = (1, 1), "
@@ -297,42 +290,26 @@ def _ex2_rows(sc: Any, res: RhcResult, variant: str, suffix: str, basins: list[A
     return rows
 
 
-def _closest_flying(res: RhcResult) -> tuple[float, int, int, int]:
-    """Closest approach of two UAVs while both fly: distance [km], the pair and the sample index.
-
-    An arrived UAV waits at its goal and does not count; ``(inf, 0, 0, 0)`` when no two fly together.
-    """
-    P, A = res.positions, res.active
-    best = (np.inf, 0, 0, 0)
-    for i in range(P.shape[0]):
-        for j in range(i + 1, P.shape[0]):
-            d = np.where(A[i] & A[j], np.hypot(*(P[i] - P[j]).T), np.inf)
-            k = int(np.argmin(d))
-            if d[k] < best[0]:
-                best = (float(d[k]), i, j, k)
-    return best
-
-
 def _min_flying(res: RhcResult) -> float | None:
     """Smallest distance [km] between two UAVs while both fly (an arrived UAV waits at its goal)."""
-    d = _closest_flying(res)[0]
-    return d if np.isfinite(d) else None
+    c = closest_approach(res.positions, res.active, res.t)
+    return None if c is None else c.distance
 
 
-def _close_approach(res: RhcResult, d_col: float) -> str | None:
-    """A sentence when two flying UAVs came closer than ``d_col`` [km] (Euclidean), with the rescues before it."""
-    dmin, i, j, k = _closest_flying(res)
-    if not dmin < d_col:
+def _closest(sc: Any, res: RhcResult) -> dict[str, Any] | None:
+    """The closest approach of two flying UAVs of ``res`` (:func:`uavtraj.milp.closest_approach`) for the page.
+
+    Keys: ``distance`` [km], ``pair`` (the two names), ``time`` [s], ``steps_before`` and
+    ``rescues_before`` (of the steps that led to it, those that flew the safe rescue), and
+    ``d_col``, the collision distance [km]; None when no two UAVs fly together.
+    """
+    c = closest_approach(res.positions, res.active, res.t, res.step_status == "rescue")
+    if c is None:
         return None
-    st = res.step_status
-    before = int(np.count_nonzero(st[max(0, k - 20):k] == "rescue"))
-    return (f"The closest approach of two flying UAVs is {dmin:.2f} km (UAV{i + 1} and UAV{j + 1} at t = "
-            f"{res.t[k]:.0f} s), inside the {d_col:g} km collision distance; {before} of the 20 steps before it flew "
-            "the safe rescue, which flies the rest of an earlier joint plan and then loiter turns that are not checked "
-            "against the other UAVs; and a plan of the limited horizon can end on a collision course that the next "
-            "plan cannot leave within the acceleration limit (the infeasibility of 4.10.2). The soft collision "
-            "constraint (4.4.11) is then violated rather than the step failing; loiter patterns checked against the "
-            "other UAVs (7.4) would rule this out.")
+    names = [sc.vehicles[k].name for k in res.vehicles]
+    return jsonable({"distance": c.distance, "pair": [names[c.pair[0]], names[c.pair[1]]], "time": c.time,
+                     "steps_before": c.steps_before, "rescues_before": c.rescues_before,
+                     "d_col": res.config.d_col[0]})
 
 
 def _held(res: RhcResult, ends: list[Any]) -> list[int]:
@@ -353,90 +330,58 @@ def _basin_data(ends: list[Any], held: list[int]) -> dict[str, Any]:
             "basin_passes": b.passes}
 
 
-def _basin_note(sc: Any, res: RhcResult, ends: list[Any], held: list[int], rects: np.ndarray, look_ahead: float,
-                horizon_s: float, subject: tuple[str, str] = ("them", "they end")) -> str:
-    """A sentence on the 1-norm basin that holds the UAVs ``held`` (from :func:`_held`).
+def _trap_numbers(sc: Any, trap: BasinTrap, names: list[str], horizon_s: float) -> dict[str, Any]:
+    """The numbers of a :class:`uavtraj.milp.BasinTrap` the page states, as JSON values.
 
-    ``look_ahead`` [km] is ``v_max N dt``, ``horizon_s`` [s] is ``N dt``; ``subject`` names
-    the held UAVs as object and as subject of "end" (``("UAV1 alone", "it ends")``).
+    ``names`` are the names of the run's vehicles (``trap.held`` indexes them) and
+    ``horizon_s`` the plan's duration ``N dt`` [s]; ``start_phi`` holds the 1-norm of every
+    vehicle of ``sc`` at its start [km] and ``uturn_s`` the U-turn time of its first
+    vehicle at minimum speed [s].
     """
     goal = np.asarray(sc.vehicles[0].goal[:2])
-    b = _deepest(ends, held)
-    closed = one_norm_basin(b.floor_point, goal, rects, closed=True)
-    seam = (f"through the zero-width seams where boxes touch; {closed.level:.1f} km with the seams closed"
-            if closed.level > b.level + 1.0 else "the same with the boxes' boundaries closed")
-    at = " and ".join(f"({x:.1f}, {y:.1f})" for x, y in b.passes)
-    lead = sc.vehicles[0]
-    uturn = np.pi * lead.v_min / turn_accel_limit(lead)   # half a circle of radius v^2 / a at v_min [s]
-    who = ", ".join(f"{sc.vehicles[k].name} {ends[k].climb:.1f} km" for k in held)
-    start = [float(np.abs(np.asarray(u.start[:2]) - goal).sum()) for u in sc.vehicles]
-    below = [np.flatnonzero(np.abs(res.positions[k] - goal).sum(axis=1) < b.level) for k in held]
-    entry = [float(res.t[ix[0]]) for ix in below if ix.size]
-    when = f"by t = {min(entry):.0f}-{max(entry):.0f} s" if entry else "during the run"
-    return (f"Why the printed cost holds {subject[0]} (uavtraj.milp.one_norm_basin, on a 0.25 km grid): "
-            f"{subject[1]} in a basin "
-            f"of the 1-norm phi = |x - x_f| + |y - y_f| whose floor is phi = {b.floor:.1f} km at "
-            f"({b.floor_point[0]:.1f}, {b.floor_point[1]:.1f}) km. Every free path from it to the goal rises to "
-            f"phi = {b.level:.1f} km or more (the pass{' at ' + at + ' km' if at else ''}, {seam}): a depth of "
-            f"{b.depth:.1f} km, {b.depth / look_ahead:.1f} times the {look_ahead:g} km a {horizon_s:g} s plan can "
-            f"fly. From where they end, the climb still needed is {who}. The cost never rewards a climb; but a "
-            f"U-turn at the minimum speed takes {uturn:.0f} s, longer than a plan, so a UAV that meets a wall slides "
-            "along it, uphill if need be, until a corner turns it, and bounces round the basin; only a slide that "
-            "happens to run on down a channel carries it towards a pass. The UAVs start at "
-            f"phi = {min(start):.0f}-{max(start):.0f} km, above the pass, and descend below it {when}; the "
-            "thesis' arrivals (856-1,286 s) need a climb of this depth against the "
-            "printed cost, which the printed formulation does not explain (see the errata).")
+    b, lead = trap.basin, sc.vehicles[0]
+    return jsonable({
+        "held": [names[k] for k in trap.held], "climbs": trap.climbs, "entry_times": trap.entry_times,
+        "floor": b.floor, "floor_point": b.floor_point, "level": b.level, "passes": b.passes, "depth": b.depth,
+        "closed_level": trap.closed_level, "through_seams": trap.through_seams, "depth_ratio": trap.depth_ratio,
+        "look_ahead": trap.look_ahead, "horizon_s": horizon_s, "resolution": trap.resolution,
+        "start_phi": one_norm_distance([v.start[:2] for v in sc.vehicles], goal),
+        "uturn_s": u_turn_time(lead.v_min, turn_accel_limit(lead)),
+    })
 
 
-def _alone_erratum(sc: Any, res: RhcResult, alone: RhcResult, rects: np.ndarray, look: float, horizon_s: float,
-                   ctg_arrived: bool) -> tuple[list[str], dict[str, Any], str, str] | None:
-    """Notes, figure data, status and cause when the fleet ``res`` left the basin but UAV1 ``alone`` did not.
+def _alone_erratum(sc: Any, alone: RhcResult, rects: np.ndarray, look: float,
+                   ctg_arrived: bool) -> tuple[BasinTrap, dict[str, Any], str, str] | None:
+    """The basin, figure data, status and cause when the fleet left the basin but UAV1 ``alone`` did not.
 
     The fleet's steps stop at the node budget with plans not proven optimal; ``alone`` solves
     every step to its gap, so its basin is the one the printed cost holds exact plans in.
     None when UAV1 alone arrived or ends in no basin.
     """
     end = one_norm_basin(alone.positions[0, -1], sc.vehicles[0].goal[:2], rects)
-    if end.climb <= 0.0 or bool(alone.reached[0]):
+    trap = basin_trap(alone.positions, alone.t, alone.reached, sc.vehicles[0].goal[:2], rects, look, ends=[end])
+    if trap is None:
         return None
-    c = res.counts()
-    notes = [
-        f"The three UAVs are in no basin when the run ends: {c['node_limit']} of {len(res.steps)} of their steps "
-        "ended at the node budget with a plan not proven optimal, and such plans let them slide out of the basin of "
-        "the printed cost, though none arrives. The basin holds the printed cost's exact plans: row 'UAV1 (alone)'.",
-        _basin_note(sc, alone, [end], [0], rects, look, horizon_s, subject=("UAV1 alone", "it ends")),
-    ]
     cause = (f"the printed 1-norm cost (4.8.29) holds UAV1, each step solved to its gap, in a basin {end.depth:.1f} km "
              f"deep against a {look:g} km look-ahead (certificate: uavtraj.milp.one_norm_basin; derivation verdict "
              "'4.11 (Example 2, fig. 4.9)')" + ("; with the cost-to-go all three arrive" if ctg_arrived else ""))
-    return notes, _basin_data([end], [0]), "erratum", cause
+    return trap, _basin_data([end], [0]), "erratum", cause
 
 
-def _frozen_basin_note(sc: Any, res: RhcResult, cfg: RhcConfig) -> str:
-    """The 1-norm basin of the dynamic boxes as they stand for a line of sight along x (Example 2's y = 100 km)."""
+def _frozen_basin(sc: Any, res: RhcResult, cfg: RhcConfig) -> dict[str, Any] | None:
+    """The 1-norm basin of the dynamic boxes as they stand for a line of sight along x (Example 2's y = 100 km).
+
+    The boxes are frozen as the axis-aligned squares of half-width ``dynamic_scale R``; the
+    numbers of :func:`_trap_numbers` and ``dynamic_scale``, or None when the UAVs that did
+    not arrive end in no basin among them.
+    """
     rects = threat_rects(sc, cfg.dynamic_scale)
-    goal = np.asarray(sc.vehicles[0].goal[:2])
-    ends = [one_norm_basin(res.positions[k, -1], goal, rects) for k in range(len(sc.vehicles)) if not res.reached[k]]
-    b = max(ends, key=lambda e: e.depth)
     look = max(v.v_max for v in sc.vehicles) * cfg.horizon * cfg.dt / 1000.0
-    if b.depth <= 0.0:
-        return ("The UAVs that do not arrive end in no basin of the 1-norm among the boxes as they stand for a line "
-                "of sight along x.")
-    at = " and ".join(f"({x:.1f}, {y:.1f})" for x, y in b.passes)
-    half = "R" if cfg.dynamic_scale == 1.0 else f"{cfg.dynamic_scale:g} R"
-    return (f"On the line y = 100 km the line of sight runs along x and every dynamic box is the axis-aligned square "
-            f"of half-width {half}; among those squares the 1-norm has a basin like Example 2's "
-            f"(ex-4.11): floor phi = {b.floor:.1f} km at ({b.floor_point[0]:.1f}, {b.floor_point[1]:.1f}) km, pass "
-            f"phi = {b.level:.1f} km{' at ' + at + ' km' if at else ''}, a depth of {b.depth:.1f} km, "
-            f"{b.depth / look:.1f} times the {look:g} km a {cfg.horizon * cfg.dt:g} s plan can fly "
-            "(uavtraj.milp.one_norm_basin, boxes frozen as they stand there). The boxes turn as a UAV leaves the "
-            "line and the rewards make it slide along a wall, so the boxes, and this basin, change as it moves.")
-
-
-def _arrivals(sc: Any, res: RhcResult) -> str:
-    """``"UAV1 754 s, UAV2 not arrived, ..."``: each vehicle's arrival time or that it did not arrive."""
-    return ", ".join(f"{v.name} {res.flight_time[k]:.0f} s" if res.reached[k] else f"{v.name} not arrived"
-                     for k, v in enumerate(sc.vehicles))
+    trap = basin_trap(res.positions, res.t, res.reached, sc.vehicles[0].goal[:2], rects, look)
+    if trap is None:
+        return None
+    names = [sc.vehicles[k].name for k in res.vehicles]
+    return {**_trap_numbers(sc, trap, names, cfg.horizon * cfg.dt), "dynamic_scale": cfg.dynamic_scale}
 
 
 def _ex2_task(task: tuple) -> RhcResult:
@@ -502,35 +447,27 @@ def ex_4_11(profile: str) -> Result:
                  "ranges": np.array([t.range for t in sc.threats]), "goal": np.array(sc.vehicles[0].goal[:2]),
                  "box_scale": cfg.box_scale, "v_min": 100.0, "v_max": 300.0, "a_max": 10.0,
                  "step_dt": cfg.dt, "d_col": cfg.d_col[0]})
+    data.update({"max_time": cfg.max_time, "node_limit": cfg.node_limit, "gap_per_step": cfg.gap_per_step,
+                 "ctg_margin": ctg_cfg.ctg_margin, "closest": _closest(sc, res)})
     notes = [
-        "Table 4.1 parameters: horizon 10 x 1 s, N_C = 20, soft boxes (radius form 4.3.7) enlarged by 10 %, "
-        "w_obs = w_col = 1e10, soft collision avoidance at 1 km, minimum speed 100 m/s with binaries; only the first "
-        "input of each plan is applied. Every radar is known from the start.",
-        f"Each step's MILP (the disjunctive branch and bound) stops at a certified absolute gap of 100 cost units "
-        f"per horizon step (metres and m/s) or after {cfg.node_limit} node LPs: a work budget in place of a "
-        "real-time limit, so that the run is the same on every machine and under any load (the thesis had no limit "
-        "and one step took 5,473 s). A step that ends with an incumbent at the budget uses it ('node_limit' in "
-        "node_limit_steps); one without an acceptable plan flies the rest of the previous plan (7.4's safe rescue). "
-        f"The UAVs are flown for {cfg.max_time:g} s (the thesis' slowest took 1,286 s) and are never stopped for lack "
-        "of progress.",
+        f"Each step's MILP stops at a certified absolute gap of {cfg.gap_per_step:g} cost units per horizon step or "
+        f"after {cfg.node_limit} node LPs, a work budget in place of the thesis' unlimited CPLEX, so a step in "
+        "node_limit_steps flies a plan not proven optimal.",
+        "Row 'UAV1 (alone)' flies UAV1 without the other UAVs, each step solved by HiGHS to its gap with no budget.",
+        "climb_km, basin_floor_km and basin_pass_km are computed on a 0.25 km grid (uavtraj.milp.one_norm_basin), "
+        "whose pass levels are upper bounds that miss gaps between boxes narrower than the grid.",
+        "The thesis' trajectories (fig. 4.9) are not printed as numbers; they are compared as behaviour "
+        "(who arrives, how fast the planning is), not digit by digit.",
     ]
     status, cause = "approximate", ("every UAV arrives, the flight times are compared as behaviour: the thesis' "
                                     "trajectories are not printed as numbers")
     if not bool(np.all(res.reached)):
         status, cause = "differs", f"{int(np.count_nonzero(~res.reached))} of 3 UAVs do not arrive with the printed cost"
-        notes.append(
-            f"Not every UAV arrives within {cfg.max_time:g} s, unlike the thesis (856-1,286 s). With the printed cost "
-            "— the 1-norm "
-            "|x - x_f| + |y - y_f| + |v| — the fastest descent of the cost is along the 45-degree diagonals, so all three "
-            "UAVs head for the line y = 100 km and meet the west wall of the 25 km radar at (100, 100), which lies on "
-            "that line between them and the goal; along the wall the 1-norm grows in both directions, and a 10 s "
-            "look-ahead never sees the way round. They loiter there at minimum speed, which is also where the MILPs are "
-            "hard (600 minimum-speed binaries), and work along the wall only slowly, turning off it again and again — "
-            "the behaviour that section 4.12 gives as the reason for its dynamic boundaries; final_distance_km is "
-            "where each UAV is when the run ends.")
-        held = _held(res, ends)
+        names = [v.name for v in sc.vehicles]
+        trap = basin_trap(res.positions, res.t, res.reached, sc.vehicles[0].goal[:2], rects, look, ends=ends)
+        held = [] if trap is None else list(trap.held)
         if held:
-            notes.append(_basin_note(sc, res, ends, held, rects, look, cfg.horizon * cfg.dt))
+            data["trap"] = {"subject": "fleet", **_trap_numbers(sc, trap, names, cfg.horizon * cfg.dt)}
             data.update(_basin_data(ends, held))
             deep = _deepest(ends, held)
             status, cause = "erratum", (
@@ -538,34 +475,15 @@ def ex_4_11(profile: str) -> Result:
                 f"{look:g} km look-ahead (certificate: uavtraj.milp.one_norm_basin; derivation verdict '4.11 (Example "
                 "2, fig. 4.9)')" + ("; with the cost-to-go they arrive" if bool(np.all(ctg.reached)) else ""))
         if not held:
-            found = _alone_erratum(sc, res, alone, rects, look, cfg.horizon * cfg.dt, bool(np.all(ctg.reached)))
+            found = _alone_erratum(sc, alone, rects, look, bool(np.all(ctg.reached)))
             if found is not None:
-                more, basin, status, cause = found
-                notes.extend(more)
+                trap, basin, status, cause = found
+                data["trap"] = {"subject": "alone", **_trap_numbers(sc, trap, names[:1], cfg.horizon * cfg.dt)}
                 data.update(basin)
-        a = rows[-1]
-        if not a["reached"] and a["basin_entry_time"] is not None:
-            notes.append(
-                f"Row 'UAV1 (alone)': UAV1 flown alone with the printed cost, each step solved by HiGHS to its gap with "
-                f"no budget: {a['optimal_steps']} of "
-                f"{a['steps']} steps reached their gap ({a['rescue_steps']} rescues). It does not arrive within "
-                f"{alone_cfg.max_time:g} s either: from t = {a['basin_entry_time']:.0f} s, when it enters the basin, "
-                f"its phi stays between {a['phi_min_in_basin_km']:.1f} and {a['phi_max_in_basin_km']:.1f} km. The "
-                "trap is not the budget, the rescue or the other UAVs.")
-    arrived = _arrivals(sc, ctg)
-    notes.append(
-        "Beyond the thesis, rows '(cost-to-go)': the same planner with the terminal 1-norm aimed not at the goal but at "
-        "the first corner of the shortest path to the goal in the visibility graph of the enlarged boxes (inflated by "
-        f"{ctg_cfg.ctg_margin:g} km), skipping corners within v_max T of the UAV — the cost-to-go of Bellingham, "
-        "Richards & How (2002); the remaining graph length is a constant of each step's MILP. The boxes of the 25 km "
-        "radars at (100, 100), (50, 45) and (50, 155) touch corner to corner, so the west side is one wall from "
-        "y = 17.5 to 182.5 km and the graph routes UAV1 south and UAV2, UAV3 north round it. "
-        f"Arrival: {arrived} (thesis 1,286, 1,216 and 856 s).")
-    close = _close_approach(res, cfg.d_col[0])
-    if close:
-        notes.append(close)
-    notes.append("The thesis' trajectories (fig. 4.9) are not printed as numbers; they are compared as behaviour "
-                 "(who arrives, how fast the planning is), not digit by digit.")
+    close = data["closest"]
+    if close is not None and close["distance"] < close["d_col"]:
+        notes.append(f"Two flying UAVs came {close['distance']:.2f} km apart, inside the {close['d_col']:g} km "
+                     "collision distance, where the soft collision constraint (4.4.11) was violated.")
     if quick:
         notes.insert(0, "Quick profile: 2 s steps with a 5-step horizon (the same 10 s look-ahead).")
     return Result("ex-4.11", "Example 2: receding-horizon MILP for three UAVs (4.11, figs. 4.9-4.16)", rows, notes=notes,
@@ -615,18 +533,6 @@ def _dynamic_summary(a: dict[str, np.ndarray]) -> dict[str, Any]:
         "flight_time_median": float(np.median(a["flight_time"][ok])) if ok.any() else None,
         "max_penetration_km": float(a["max_penetration"].max()),
     }
-
-
-def _long_loiters(a: dict[str, np.ndarray]) -> str:
-    """A sentence on the scenarios that arrive only after a long loiter (flight time over 1500 s)."""
-    ok = a["reached"].astype(bool)
-    late = ok & (a["flight_time"] > 1500.0)
-    if not late.any():
-        return "Every arriving UAV arrives within 1500 s."
-    ft = a["flight_time"][late]
-    return (f"{int(late.sum())} scenarios arrive only after such a loiter, in {ft.min():.0f}-{ft.max():.0f} s of flight "
-            "(over 1500 s); a rule that stopped a UAV after 400 s without getting closer to the goal would count them "
-            "as failures.")
 
 
 @register("ex-4.12", "Dynamic boundaries: 100 random scenarios and three UAVs (4.12, figs. 4.18-4.21)", page="milp",
@@ -683,47 +589,27 @@ def ex_4_12(profile: str) -> Result:
     data.update(_rhc_data(ctg, prefix="mv_ctg_"))
     data.update({"centres": np.array([t.position[:2] for t in sc.threats]), "ranges": np.array([t.range for t in sc.threats]),
                  "goal": np.array(sc.vehicles[0].goal[:2]), "time_limit": EX12_TIME_LIMIT, "d_col": 1.0})
+    late = late_arrivals(arr["reached"], arr["flight_time"], EX12_LATE_AFTER)
+    data.update({"max_time": EX12_MAX_TIME, "node_limit": nodes, "mv_max_time": mv_cfg.max_time,
+                 "mv_node_limit": mv_cfg.node_limit, "mv_closest": _closest(sc, mv),
+                 "late": {"after": EX12_LATE_AFTER, "flight_times": jsonable(arr["flight_time"][late])}})
+    if not bool(np.all(mv.reached)):
+        data["frozen"] = _frozen_basin(sc, mv, mv_cfg)
     notes = [
-        "Table 4.2 parameters: horizon 5 x 1 s, N_C = 30, boxes aligned with the line of sight with rewards "
-        "w1 = 3d, w2 = 6d (d in metres), a SAM becomes known within v_max T of its range. Scenarios "
-        "from uavtraj.scenario.random_scenarios('dynamic', n, 0) (5-10 SAMs of 7 or 25 km in 200 x 200 km, start "
-        "(20, 20), goal (180, 180)); the thesis' own random draws are not available, so the per-scenario numbers are "
-        "a different sample of the same distribution.",
-        f"Success means coming within max(v_max dt, v_min^2/a_max) of the goal (1 km here) within {EX12_MAX_TIME:g} s "
-        "of flight. As in the thesis, a UAV that meets a wall of overlapping boxes is not stopped: it loiters along the "
-        "wall (the thesis' scenario 24, 'it starts loitering in order to find a safe path') until the line of sight "
-        "turns the boxes and the distance-scaled rewards let it slide past an edge. "
-        f"{_long_loiters(arr)}",
-        f"The thesis gave CPLEX 1.5 s of real time per step; here each step's disjunctive branch and bound stops "
-        f"after {nodes} node LPs instead (or at a certified absolute gap of 100 cost units per horizon step), a work "
-        "budget that makes every run the same on every machine and under any load. A step that ends with an "
-        "incumbent at the budget uses it (node_limit_steps); one without a plan flies the safe rescue.",
-        "Beyond the thesis, the rows marked cost-to-go fly the same scenarios with RhcConfig(cost_to_go='visibility'): "
-        "the terminal 1-norm aims at the next corner of the shortest path round the known boxes instead of at the "
-        "goal, so a wall the 5 s look-ahead cannot see round no longer needs a loiter to get past.",
+        "The thesis' random scenarios are not printed: these are seeded draws of the same generator "
+        "(uavtraj.scenario.random_scenarios('dynamic', n, 0)), a different sample of the same distribution.",
+        f"A UAV is never stopped for lack of progress: a scenario fails only when its UAV has not arrived after "
+        f"{EX12_MAX_TIME:g} s of flight.",
+        f"Each step stops after {nodes} node LPs or at a certified gap in place of the thesis' 1.5 s of CPLEX real "
+        "time, so steps_over_limit counts the steps stopped by that budget, not by a clock.",
         "Average risk is the chapter-5 overall risk (eq. 5.2.7, library default RiskModel) averaged over the flown "
         "samples at 2 km altitude.",
-        "The multi-vehicle rows plan the three UAVs of Example 2 jointly with dynamic boundaries, 5 x 5 s (4.12).",
     ]
-    mv_arrived = _arrivals(sc, mv)
-    notes.append("With dynamic boundaries the three UAVs of Example 2 meet in front of the 25 km radar at (100, 100), "
-                 "which lies on the 1-norm's preferred line y = 100 km to the goal, and loiter along its west wall"
-                 + (" until the turning boxes let them slide past: " if bool(np.all(mv.reached)) else "; ")
-                 + mv_arrived + f" (flown for at most {mv_cfg.max_time:g} s). "
-                 "The thesis shows them arriving (fig. 4.20) and says the dynamic boundaries remove the long loiters "
-                 "of fixed boxes; its flight times for this run are not printed. Loitering three UAVs at minimum "
-                 f"speed make hard MILPs: {mv.counts()['node_limit']} steps used their incumbent at the "
-                 f"{mv_cfg.node_limit}-node budget and {mv.counts()['rescue']} flew the safe rescue.")
-    if not bool(np.all(mv.reached)):
-        notes.append(_frozen_basin_note(sc, mv, mv_cfg))
-    arrived = _arrivals(sc, ctg)
-    notes.append("Beyond the thesis, rows '(cost-to-go)': the three UAVs with dynamic boundaries and the terminal "
-                 "1-norm aimed at the first corner of the shortest path in the visibility graph of the known SAMs' "
-                 "boxes (as in ex-4.11; the dynamic boxes keep their line of sight to the goal): " + arrived +
-                 f", deepest penetration of a radar range {max(s.violation for s in ctg.steps):.2f} km.")
-    close = _close_approach(mv, mv_cfg.d_col[0])
-    if close:
-        notes.append("Three UAVs with dynamic boundaries: " + close[0].lower() + close[1:])
+    close = data["mv_closest"]
+    if close is not None and close["distance"] < close["d_col"]:
+        notes.append(f"Two of the three UAVs with dynamic boundaries came {close['distance']:.2f} km apart, inside "
+                     f"the {close['d_col']:g} km collision distance, where the soft collision constraint (4.4.11) was "
+                     "violated.")
     if quick:
         notes.insert(0, "Quick profile: 5 scenarios with 5 s steps, three UAVs for 300 s only "
                         "(the full profile: 100 scenarios, 1 s steps).")
