@@ -215,6 +215,9 @@ def test_late_arrivals_are_the_arrivals_after_a_long_flight():
     assert late_arrivals(reached, ft, 4000.0).size == 0
     with pytest.raises(ScenarioError):
         late_arrivals(reached, ft[:3], 1500.0)
+    for bad in (float("nan"), -1.0, True):
+        with pytest.raises(ScenarioError):
+            late_arrivals(reached, ft, bad)
 
 
 def test_basin_numbers_name_the_example_2_pocket_and_the_climb_still_needed():

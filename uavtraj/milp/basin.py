@@ -355,7 +355,8 @@ def basin_trap(positions: Any, t: Any, reached: Any, goal: Any, rects: Any, look
         For a look-ahead that is not a positive distance, or bad input to
         :func:`one_norm_basin`.
     """
-    if not (isinstance(look_ahead, (int, float)) and np.isfinite(look_ahead) and look_ahead > 0):
+    if isinstance(look_ahead, bool) or not (isinstance(look_ahead, (int, float)) and np.isfinite(look_ahead)
+                                            and look_ahead > 0):
         raise ScenarioError(f"must be a distance > 0 [km], got {look_ahead!r}", "look_ahead")
     P = np.asarray(positions, dtype=float)
     if P.ndim != 3 or P.shape[2] < 2:

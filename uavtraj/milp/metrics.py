@@ -134,11 +134,18 @@ def late_arrivals(reached: Any, flight_time: Any, after: float) -> np.ndarray:
     -------
     ndarray of int
 
+    Raises
+    ------
+    ScenarioError
+        For a threshold that is not a flight time, or arrays of different lengths.
+
     Examples
     --------
     >>> late_arrivals([True, True, False, True], [900.0, 2100.0, 4000.0, 1600.0], 1500.0).tolist()
     [1, 3]
     """
+    if isinstance(after, bool) or not (isinstance(after, (int, float)) and np.isfinite(after) and after >= 0):
+        raise ScenarioError(f"must be a flight time >= 0 [s], got {after!r}", "after")
     ok = np.asarray(reached, dtype=bool).reshape(-1)
     ft = np.asarray(flight_time, dtype=float).reshape(-1)
     if ok.shape != ft.shape:
@@ -161,8 +168,13 @@ def u_turn_time(speed: float, accel: float) -> float:
     Returns
     -------
     float
+
+    Raises
+    ------
+    ScenarioError
+        For a speed or acceleration that is not a positive number.
     """
     for name, v in (("speed", speed), ("accel", accel)):
-        if not (isinstance(v, (int, float)) and np.isfinite(v) and v > 0):
+        if isinstance(v, bool) or not (isinstance(v, (int, float)) and np.isfinite(v) and v > 0):
             raise ScenarioError(f"must be a number > 0, got {v!r}", name)
     return float(np.pi * speed / accel)

@@ -19,9 +19,10 @@ and the inter-vehicle collision constraints, soft (4.4.11) or hard (4.4.10).  A 
 *known* from the start (``detection=None``) or once a vehicle comes within
 ``detection`` km of its range (4.12 uses ``v_max T``: ``detection="horizon"``).
 
-**Solver trouble is a status, not an exception.**  Each step is solved with a time
-limit; a step that ends without a solution that satisfies every constraint family
-(infeasible hard constraints, time limit without incumbent, solver error) flies the
+**Solver trouble is a status, not an exception.**  Each step is solved within a work
+budget (``node_limit``) or an optional wall-clock limit (``time_limit``); a step that ends
+without a solution that satisfies every constraint family (infeasible hard constraints,
+a budget or limit without incumbent, solver error) flies the
 remainder of the previous plan — the *safe rescue* of 7.4 — followed, once that is used
 up, by a constant-speed loiter turn at the acceleration limit.
 
@@ -66,8 +67,8 @@ _BOUNDARIES = ("fixed", "dynamic", "none")
 _COST_TO_GO = ("none", "visibility")
 _COLLISION = ("soft", "hard", "off")
 _METHODS = ("highs", "disjunctive")
-#: Work budget of one step of the presets: node LPs of the disjunctive search (a few milliseconds
-#: each on Example 2), the deterministic stand-in for the real-time limit of a step.
+#: Work budget of one step of the presets: node LPs of the disjunctive search, the deterministic
+#: stand-in for the real-time limit of a step.
 NODE_BUDGET = 200
 
 
@@ -117,8 +118,8 @@ class RhcConfig:
         Absolute gap per horizon step, in cost units (metres, m/s): a plan is accepted
         once it is provably within ``gap_per_step * horizon`` of the best plan.  The
         thesis stopped CPLEX at 1.5 s without a bound (4.12); a certified gap is better
-        defined and, near the goal where the minimum speed binds, an order of magnitude
-        cheaper than closing the gap to 1e-4.
+        defined, and near the goal, where the minimum speed binds, it accepts a plan long
+        before a relative gap of 1e-4 would.
     node_limit : int or None
         Deterministic work budget of one step: node LPs of the disjunctive search (the
         presets: :data:`NODE_BUDGET`), or branch-and-bound nodes per HiGHS solve
@@ -157,8 +158,8 @@ class RhcConfig:
         graph length from the aim point is a constant of the step's MILP, so the plan
         minimises the 1-norm to the aim point plus the cost-to-go.  With dynamic
         boundaries the boxes keep their line of sight to the goal (4.12.34) and the
-        rewards their distance ``d`` to the goal: aligning them with the aim point
-        instead let Example 2's UAVs cut through the radars (24.8 km deep, 5 s steps).
+        rewards their distance ``d`` to the goal, as in 4.12: only the aim of the 1-norm
+        changes.
     ctg_margin : float
         Inflation of the boxes for the cost-to-go graph [km], so the aim corners lie
         outside the MILP's boxes (0.5 km: under two steps at ``v_max``).

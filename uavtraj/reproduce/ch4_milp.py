@@ -455,7 +455,7 @@ def ex_4_11(profile: str) -> Result:
         "node_limit_steps flies a plan not proven optimal.",
         "Row 'UAV1 (alone)' flies UAV1 without the other UAVs, each step solved by HiGHS to its gap with no budget.",
         "climb_km, basin_floor_km and basin_pass_km are computed on a 0.25 km grid (uavtraj.milp.one_norm_basin), "
-        "whose pass levels are upper bounds that miss gaps between boxes narrower than the grid.",
+        "on which a gap between boxes narrower than the grid is closed, so a pass level is an upper bound.",
         "The thesis' trajectories (fig. 4.9) are not printed as numbers; they are compared as behaviour "
         "(who arrives, how fast the planning is), not digit by digit.",
     ]
@@ -590,7 +590,8 @@ def ex_4_12(profile: str) -> Result:
     data.update({"centres": np.array([t.position[:2] for t in sc.threats]), "ranges": np.array([t.range for t in sc.threats]),
                  "goal": np.array(sc.vehicles[0].goal[:2]), "time_limit": EX12_TIME_LIMIT, "d_col": 1.0})
     late = late_arrivals(arr["reached"], arr["flight_time"], EX12_LATE_AFTER)
-    data.update({"max_time": EX12_MAX_TIME, "node_limit": nodes, "mv_max_time": mv_cfg.max_time,
+    data.update({"max_time": EX12_MAX_TIME, "node_limit": nodes, "gap_per_step": mv_cfg.gap_per_step,
+                 "mv_max_time": mv_cfg.max_time,
                  "mv_node_limit": mv_cfg.node_limit, "mv_closest": _closest(sc, mv),
                  "late": {"after": EX12_LATE_AFTER, "flight_times": jsonable(arr["flight_time"][late])}})
     if not bool(np.all(mv.reached)):
