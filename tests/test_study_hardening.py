@@ -157,7 +157,9 @@ def test_long_tasks_in_flight_are_ended_not_awaited(tmp_path):
 def test_worker_processes_leave_sigint_to_the_main_process_and_stop_keeps_their_results():
     from concurrent.futures import wait
 
-    pool = runner._LocalPool([runner.StudyTask("line", i, 0, "quick") for i in range(2)], 1)
+    from uavtraj._pool import LocalPool
+
+    pool = LocalPool([runner.StudyTask("line", i, 0, "quick") for i in range(2)], 1, runner.run_task)
     pool.start()
     try:
         assert pool.ex.submit(signal.getsignal, signal.SIGINT).result() == signal.SIG_IGN

@@ -38,7 +38,6 @@ True
 
 from __future__ import annotations
 
-import sys
 import time
 from dataclasses import dataclass, field
 from typing import Any
@@ -204,12 +203,6 @@ class MissionResult:
         }
 
 
-def _quiet() -> bool:
-    from .._env import quiet
-
-    return quiet() or not sys.stderr.isatty()
-
-
 def check_initial_separation(spec: MissionSpec) -> None:
     """Raise :class:`ScenarioError` unless the UAVs start in a safe state (7.4): each outside
     the others' initial loiter squares grown by the type-1 half side, and the squares
@@ -243,15 +236,17 @@ def simulate(spec: MissionSpec, *, snapshot_times: Any = None, progress: bool | 
         Times [s] at which the maps are kept, as they are reached (default: start, 1/3
         and 2/3 of ``t_max``); the end is always kept.
     progress : bool, optional
-        Show a tqdm bar (default: when on a terminal and ``UAVTRAJ_QUIET`` is unset).
+        Show a tqdm bar (default: when on a terminal and ``UAVTRAJ_QUIET`` is not ``1``).
 
     Returns
     -------
     MissionResult
     """
+    from .._progress import show_progress
+
     check_initial_separation(spec)
     sim = _Simulation(spec, snapshot_times)
-    return sim.run(progress=(not _quiet()) if progress is None else progress)
+    return sim.run(progress=show_progress() if progress is None else progress)
 
 
 class _Simulation:
@@ -620,9 +615,9 @@ class _Simulation:
         self.need_round = True
         bar = None
         if progress:
-            from tqdm import tqdm
+            from .._progress import progress as progress_bar
 
-            bar = tqdm(total=n_max, desc="coop mission", unit="step", leave=False)
+            bar = progress_bar(n_max, "coop mission", True, unit="step")
         t = 0.0
         step = 0
         while step < n_max:

@@ -778,7 +778,7 @@ class RecedingHorizonPlanner:
 
     def run(self, progress: bool | None = None) -> RhcResult:
         """Step until every vehicle arrived or ``max_time``; returns the :class:`RhcResult`."""
-        from ._progress import bar
+        from .._progress import progress as bar
 
         t0 = time.perf_counter()
         total = int(math.ceil((self.max_time - self.t) / self.config.dt))

@@ -72,29 +72,10 @@ def _workers() -> int:
 
 
 def _pmap(func, items: list, workers: int) -> list:
-    """Map over a process pool (serial for one worker or one item); order kept."""
-    from ..milp._progress import bar
+    """Map over spawned worker processes (serial for one worker or one item); order kept."""
+    from .._pool import pmap
 
-    if workers <= 1 or len(items) <= 1:
-        out = []
-        with bar(len(items), func.__name__) as b:
-            for it in items:
-                out.append(func(it))
-                b.update(1)
-        return out
-    from ..study.runner import _LocalPool  # workers ignore SIGINT; an interrupt ends them at once
-
-    pool = _LocalPool(items, workers, func)
-    try:
-        pool.start()
-        with bar(len(items), func.__name__) as b:
-            out = []
-            for f in pool.futs:
-                out.append(f.result())
-                b.update(1)
-    finally:
-        pool.close()
-    return out
+    return pmap(func, items, workers)
 
 
 # -- Example 1 -------------------------------------------------------------------------------

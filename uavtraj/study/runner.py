@@ -23,8 +23,6 @@ import signal
 import threading
 import time
 import traceback
-from concurrent.futures import Future, ProcessPoolExecutor, as_completed
-from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -33,6 +31,8 @@ from typing import Any, Callable, Iterator, Sequence
 import numpy as np
 
 from .._atomic import jsonable
+from .._pool import LocalPool
+from .._progress import progress
 from ..errors import Interrupted, ScenarioError
 from ..scenario import Scenario, random_scenario
 from .metrics import Plan, evaluate
@@ -240,15 +240,6 @@ def load_records(out: str | Path) -> list[dict[str, Any]]:
     return scan_records(out)[0]
 
 
-def _progress(total: int, initial: int, quiet: bool):
-    from tqdm import tqdm
-
-    from .._env import quiet as env_quiet
-
-    disable = quiet or env_quiet() or not os.isatty(2)
-    return tqdm(total=total, initial=initial, unit="run", desc="study", disable=disable, smoothing=0.1)
-
-
 def run_study(n_scenarios: int = 100, methods: Sequence[str] = ("M1", "M2", "M3", "M4", "M5"), *, seed: int = 0,
               out: str | Path = "results", workers: int | None = None, dask: str | Any | None = None,
               force: bool = False, profile: str = "full", quiet: bool = False,
@@ -348,7 +339,8 @@ def _run(tasks: list[StudyTask], results: dict[tuple[str, int], dict[str, Any]],
             if wanted.get(key) == r.get("inputs_hash"):
                 results[key] = r
     todo = [t for t in tasks if (t.method, t.index) not in results]
-    bar = _progress(len(tasks), len(tasks) - len(todo), quiet)
+    bar = progress(len(tasks), "study", False if quiet else None, leave=True, initial=len(tasks) - len(todo),
+                   unit="run", smoothing=0.1)
     try:
         with guard.deferred():
             records = _RecordsFile(outdir / "records.jsonl")
@@ -578,43 +570,12 @@ class _SignalGuard:
             raise _Stop(self.signum)
 
 
-def _worker_init() -> None:
-    """Initializer of the local worker processes: SIGINT is the main process' business.
-
-    The workers start with SIGINT and SIGTERM blocked (see :meth:`_LocalPool.start`), so a
-    Ctrl-C to the process group while they import is held; it is dropped here, and
-    SIGTERM is unblocked with its default action (the worker ends quietly).  Progress
-    bars in a worker lock within the worker only.
-    """
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    os.environ["UAVTRAJ_QUIET"] = "1"  # the study draws the one progress bar
-    if hasattr(signal, "pthread_sigmask"):
-        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
-    from tqdm import tqdm
-
-    # A planner's tqdm bar would otherwise make a multiprocessing lock, which the resource
-    # tracker reports as leaked when an interrupted study ends the worker.
-    tqdm.set_lock(threading.RLock())
-
-
-@contextmanager
-def _signals_blocked() -> Iterator[None]:
-    """Block SIGINT and SIGTERM in this thread (inherited by the processes it starts)."""
-    if not hasattr(signal, "pthread_sigmask"):
-        yield
-        return
-    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
-    try:
-        yield
-    finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, old)
-
-
 # -- executors ------------------------------------------------------------------------------
 class _Runner:
-    """Where the tasks run.  ``start()``, then iterate over finished records; on an interrupt
-    ``stop()`` cancels what is left and returns the records finished but not yet taken;
-    ``close()`` always."""
+    """Where the tasks run (here: in this process).  ``start()``, then iterate over finished
+    records; on an interrupt ``stop()`` cancels what is left and returns the records finished
+    but not yet taken; ``close()`` always.  :class:`uavtraj._pool.LocalPool` (spawned worker
+    processes running :func:`run_task`) follows the same protocol."""
 
     def __init__(self, tasks: list[StudyTask]):
         self.tasks = tasks
@@ -631,68 +592,6 @@ class _Runner:
 
     def close(self) -> None:
         pass
-
-
-class _LocalPool(_Runner):
-    """Spawned worker processes (a ProcessPoolExecutor) running ``func`` (default :func:`run_task`)
-    on each task; the workers ignore SIGINT and are ended, not waited for, on an interrupt."""
-
-    def __init__(self, tasks: list, n: int, func: Callable[[Any], Any] | None = None):
-        super().__init__(tasks)
-        self.func = run_task if func is None else func
-        self.n = min(n, len(tasks))
-        self.ex: ProcessPoolExecutor | None = None
-        self.futs: list[Future] = []
-        self.taken: set[Future] = set()
-
-    def start(self) -> None:
-        import multiprocessing as mp
-
-        self.ex = ProcessPoolExecutor(max_workers=self.n, mp_context=mp.get_context("spawn"),
-                                      initializer=_worker_init)
-        with _signals_blocked():  # the workers are started by submit
-            for t in self.tasks:
-                self.futs.append(self.ex.submit(self.func, t))
-
-    def __iter__(self) -> Iterator[dict[str, Any]]:
-        for f in as_completed(self.futs):
-            self.taken.add(f)
-            if isinstance(f.exception(), BrokenProcessPool):
-                time.sleep(0.5)  # a signal to the process group ended the workers: let its handler run here
-            yield f.result()
-
-    def stop(self) -> list[dict[str, Any]]:
-        done = [f for f in self.futs if f not in self.taken and f.done() and not f.cancelled()
-                and f.exception() is None]
-        self._end()
-        return [f.result() for f in done]
-
-    def close(self) -> None:
-        if self.ex is None:
-            return
-        if all(f.done() for f in self.futs):
-            self.ex.shutdown(wait=True)
-        else:  # an error or an interrupt: nothing more is wanted from the workers
-            self._end()
-
-    def _end(self) -> None:
-        ex = self.ex
-        if ex is None:
-            return
-        self.ex = None
-        # the executor has no public way to end its workers before Python 3.14 (kill_workers)
-        procs = list((ex._processes or {}).values())
-        manager = ex._executor_manager_thread
-        ex.shutdown(wait=False, cancel_futures=True)
-        for p in procs:
-            try:
-                p.kill()
-            except (OSError, ValueError):
-                pass
-        for p in procs:
-            p.join(timeout=5)
-        if manager is not None:
-            manager.join(timeout=5)
 
 
 class _DaskRunner(_Runner):
@@ -753,13 +652,13 @@ class _DaskRunner(_Runner):
                 pass
 
 
-def _runner(tasks: list[StudyTask], workers: int | None, dask: Any) -> _Runner:
+def _runner(tasks: list[StudyTask], workers: int | None, dask: Any) -> _Runner | LocalPool:
     if not tasks:
         return _Runner(tasks)
     if dask is not None:
         return _DaskRunner(tasks, dask)
     n = workers or os.cpu_count() or 1
-    return _LocalPool(tasks, n) if n > 1 else _Runner(tasks)
+    return LocalPool(tasks, n, run_task) if n > 1 else _Runner(tasks)
 
 
 #: Seconds to wait for a Dask scheduler on this machine, and elsewhere.

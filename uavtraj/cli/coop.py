@@ -1,4 +1,4 @@
-"""The ``uavtraj coop`` command: simulate the cooperative mission stored in a scenario file.
+"""``uavtraj coop``: simulate the cooperative mission stored in a scenario file (thesis ch. 7).
 
 ::
 
@@ -16,21 +16,22 @@ import argparse
 import json
 from typing import Any
 
+from ._args import SEED, Num, output_dir, writable
+
 __all__ = ["add_parser"]
 
 
 def _run(args: argparse.Namespace) -> int:
-    from .._atomic import atomic_savefig
-    from ..cli import _output_dir, _writable
+    from .._atomic import atomic_savefig, jsonable
+    from ..coop.mission import default_mission, mission_from_scenario
+    from ..coop.simulation import simulate
     from ..errors import ScenarioError
     from ..scenario import load_scenario, save_scenario
-    from .mission import default_mission, mission_from_scenario
-    from .simulation import simulate
 
     if args.example:
         if args.scenario:
             raise ScenarioError("give either SCENARIO or --example FILE, not both", "--example")
-        path = _writable(args.example, (".toml", ".json"))
+        path = writable(args.example, (".toml", ".json"))
         sc = default_mission(args.profile, seed=args.seed)
         save_scenario(sc, path)
         print(f"wrote {path} ({len(sc.vehicles)} UAVs, {len(sc.meta['coop']['targets'])} suspected targets, "
@@ -38,21 +39,19 @@ def _run(args: argparse.Namespace) -> int:
         return 0
     if not args.scenario:
         raise ScenarioError("give a SCENARIO file (or --example FILE to write one)", "SCENARIO")
-    out = _output_dir(args.out) if args.out else None
+    out = output_dir(args.out) if args.out else None
     spec = mission_from_scenario(load_scenario(args.scenario))
     if args.t_max is not None:
         from dataclasses import replace
 
         spec = replace(spec, t_max=float(args.t_max))
-    res = simulate(spec, progress=not args.json)
+    res = simulate(spec, progress=False if args.json else None)
     rows = res.rows()
     js: dict[str, Any] = {"scenario": str(args.scenario), "completed": res.completed, "rows": rows,
                           "targets": [{k: v for k, v in t.items() if k != "history"} for t in res.targets],
                           "events": [[a, b] for a, b in res.events]}
     if args.json:
-        from ..reproduce._registry import _jsonable
-
-        print(json.dumps(_jsonable(js), indent=2))
+        print(json.dumps(jsonable(js), indent=2))
     else:
         _print(res)
     if out is not None:
@@ -85,9 +84,7 @@ def _print(res: Any) -> None:
 
 
 def add_parser(sub: Any) -> None:
-    """Register ``uavtraj coop SCENARIO`` on the subparsers ``sub``."""
-    from ..cli import SEED, Num
-
+    """Add ``coop [SCENARIO]`` to the subparsers ``sub`` of ``uavtraj``."""
     p = sub.add_parser("coop", help="simulate the cooperative mission of a scenario (thesis ch. 7)")
     p.add_argument("scenario", nargs="?", help="scenario file (.toml or .json) with a [meta.coop] mission")
     p.add_argument("--example", metavar="FILE", help="write the book's mission to FILE (.toml or .json) and stop")

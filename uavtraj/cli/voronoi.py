@@ -1,4 +1,10 @@
-"""The ``uavtraj voronoi`` command: plan with the graph planners from a scenario file.
+"""``uavtraj voronoi``: plan with the graph planners of chapter 6 from a scenario file.
+
+::
+
+    uavtraj voronoi s23.toml --rule exact --k 0.5 -o s23-path.png
+    uavtraj voronoi s23.toml --length-bound 120 --json
+    uavtraj voronoi s23.toml --method visibility --sides 32
 
 Exit status 0 when a path was found (status ``optimal``), 1 when the planner ran and found
 none (infeasible length bound, no path), 2 on bad input.
@@ -10,17 +16,18 @@ import argparse
 import json
 from typing import Any
 
+from ._args import SEED, Num, writable
+
 __all__ = ["add_parser"]
 
 
 def _run(args: argparse.Namespace) -> int:
     from .._atomic import atomic_savefig
-    from ..cli import _writable
     from ..errors import ScenarioError
+    from ..graph.planners import visibility_plan, voronoi_plan
     from ..scenario import load_scenario
-    from .planners import visibility_plan, voronoi_plan
 
-    out = _writable(args.output, (".png", ".pdf", ".svg")) if args.output else None
+    out = writable(args.output, (".png", ".pdf", ".svg")) if args.output else None
     sc = load_scenario(args.scenario)
     if not sc.vehicles:
         raise ScenarioError("the scenario has no vehicle to plan for", "vehicles")
@@ -63,9 +70,7 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def add_parser(sub: Any) -> None:
-    """Register ``uavtraj voronoi SCENARIO`` on the subparsers ``sub``."""
-    from ..cli import SEED, Num
-
+    """Add ``voronoi SCENARIO`` to the subparsers ``sub`` of ``uavtraj``."""
     p = sub.add_parser("voronoi", help="plan on the Voronoi graph (M1) or the visibility graph (M2) (thesis ch. 6)")
     p.add_argument("scenario", help="scenario file (.toml or .json)")
     p.add_argument("--method", choices=["voronoi", "visibility"], default="voronoi")

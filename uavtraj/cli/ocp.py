@@ -16,10 +16,12 @@ from __future__ import annotations
 import argparse
 import json
 import math
+from typing import Any
 
 from ..errors import ScenarioError
+from ._args import Num, Parser
 
-__all__ = ["add_ocp_parser"]
+__all__ = ["add_parser", "COORD_MAX"]
 
 
 #: Largest coordinate of a point option [km].
@@ -27,7 +29,11 @@ COORD_MAX = 1e6
 
 
 def _point(s: str) -> tuple[float, float]:
-    """``"x,y"`` [km] with finite coordinates of magnitude at most :data:`COORD_MAX`."""
+    """``"x,y"`` [km] with finite coordinates of magnitude at most :data:`COORD_MAX`.
+
+    >>> _point("5,-2.5")
+    (5.0, -2.5)
+    """
     try:
         x, y = (float(v) for v in s.split(","))
     except ValueError:
@@ -38,7 +44,7 @@ def _point(s: str) -> tuple[float, float]:
 
 
 def _single(args: argparse.Namespace) -> int:
-    from .single_radar import single_radar_path
+    from ..ocp.single_radar import single_radar_path
 
     p = single_radar_path(args.r0, args.rf, math.radians(args.theta_f), strength=args.strength, speed=args.speed)
     out = {"R0": p.r0, "Rf": p.rf, "theta_f_deg": args.theta_f, "C1": None if p.radial else p.c1, "cost": p.cost,
@@ -48,8 +54,8 @@ def _single(args: argparse.Namespace) -> int:
 
 
 def _two(args: argparse.Namespace) -> int:
-    from .direct import solve_direct
-    from .two_radar import check_single_radar_existence, has_minimiser, passing_class
+    from ..ocp.direct import solve_direct
+    from ..ocp.two_radar import check_single_radar_existence, has_minimiser, passing_class
 
     radars = args.radar or []
     if not radars:
@@ -85,13 +91,11 @@ def _emit(out: dict, as_json: bool) -> None:
         print(f"{k}: {v:.10g}" if isinstance(v, float) else f"{k}: {v}")
 
 
-def add_ocp_parser(sub: argparse._SubParsersAction) -> None:
-    """Add ``ocp single-radar`` and ``ocp two-radar`` to the ``uavtraj`` parser."""
-    from ..cli import Num
-
+def add_parser(sub: Any) -> None:
+    """Add ``ocp single-radar`` and ``ocp two-radar`` to the subparsers ``sub`` of ``uavtraj``."""
     dist = Num(float, 0, COORD_MAX, lo_open=True, unit="[km]")
     o = sub.add_parser("ocp", help="least-exposure flight by optimal control (thesis ch. 3)")
-    oo = o.add_subparsers(dest="ocp_command", metavar="PROBLEM", parser_class=type(o))
+    oo = o.add_subparsers(dest="ocp_command", metavar="PROBLEM", parser_class=Parser)
     s = oo.add_parser("single-radar", help="closed-form path past one radar at the origin (3.6)")
     s.add_argument("--r0", type=dist, required=True, help="distance of A from the radar [km]")
     s.add_argument("--rf", type=dist, required=True, help="distance of B from the radar [km]")

@@ -19,16 +19,13 @@ import json
 import math
 from typing import Any
 
-from .._atomic import write_json
-from ..errors import ScenarioError
+from ._args import Num, writable
 
-__all__ = ["add_parser", "run_command"]
+__all__ = ["add_parser"]
 
 
-def add_parser(sub: Any) -> argparse.ArgumentParser:
-    """Add the ``probabilistic`` subcommand to ``sub`` (the subparsers of ``uavtraj``)."""
-    from ..cli import Num
-
+def add_parser(sub: Any) -> None:
+    """Add ``probabilistic SCENARIO`` to the subparsers ``sub`` of ``uavtraj``."""
     p = sub.add_parser("probabilistic", help="plan with the probabilistic local minimisation of chapter 5")
     p.add_argument("scenario", help="scenario file (.toml or .json)")
     p.add_argument("--vehicle", type=Num(int, 0, 10_000), default=None,
@@ -55,13 +52,12 @@ def add_parser(sub: Any) -> argparse.ArgumentParser:
                    help="beta of PA (constrained; default 0)")
     p.add_argument("--json", action="store_true", help="print the summaries as JSON")
     p.add_argument("-o", "--output", default=None, help="write the full results (waypoints, times, risk) as .json")
-    p.set_defaults(func=run_command)
-    return p
+    p.set_defaults(func=_run)
 
 
 def _params(args: argparse.Namespace):
-    from .constrained import ConstrainedParams
-    from .disc import DiscParams
+    from ..probabilistic.constrained import ConstrainedParams
+    from ..probabilistic.disc import DiscParams
 
     if args.mode == "constrained":
         return ConstrainedParams(dt=args.dt, threshold=args.threshold, speed_threshold=args.speed_threshold,
@@ -75,16 +71,15 @@ def _params(args: argparse.Namespace):
     return DiscParams(**kw)
 
 
-def run_command(args: argparse.Namespace) -> int:
-    """Run the subcommand; returns the exit status."""
+def _run(args: argparse.Namespace) -> int:
+    from .._atomic import write_json
+    from ..errors import ScenarioError
+    from ..probabilistic.constrained import ConstrainedParams, plan_constrained
+    from ..probabilistic.disc import plan
+    from ..probabilistic.team import plan_team
     from ..scenario import load_scenario
-    from .constrained import ConstrainedParams, plan_constrained
-    from .disc import plan
-    from .team import plan_team
 
-    from ..cli import _writable
-
-    out = _writable(args.output, (".json",)) if args.output else None
+    out = writable(args.output, (".json",)) if args.output else None
     sc = load_scenario(args.scenario)
     params = _params(args)
     if not sc.vehicles:

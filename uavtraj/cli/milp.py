@@ -13,25 +13,20 @@ goal, 1 when the run ended otherwise (infeasible, not reached, the simulated tim
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
+from typing import Any
 
 from .._atomic import write_json
 from ..errors import ScenarioError
+from ._args import Num, Parser, writable
 
 __all__ = ["add_parser"]
 
 
-def _out_path(path: str) -> Path:
-    from ..cli import _writable
-
-    return _writable(path, (".json",))
-
-
-def _cmd_rhc(args: argparse.Namespace) -> int:
+def _rhc(args: argparse.Namespace) -> int:
+    from ..milp.rhc import RhcConfig, plan_receding
     from ..scenario import load_scenario
-    from .rhc import RhcConfig, plan_receding
 
-    out = _out_path(args.output)
+    out = writable(args.output, (".json",))
     sc = load_scenario(args.scenario)
     kw = {k: v for k, v in (("horizon", args.horizon), ("dt", args.dt), ("boundaries", args.boundaries),
                             ("time_limit", args.time_limit), ("node_limit", args.node_limit),
@@ -52,35 +47,40 @@ def _cmd_rhc(args: argparse.Namespace) -> int:
     return 0 if bool(res.reached.all()) else 1
 
 
-def _cmd_fixed(args: argparse.Namespace) -> int:
-    import numpy as np
-
+def _fixed(args: argparse.Namespace) -> int:
+    from ..milp.fixed import FixedHorizonConfig, plan_fixed_horizon
     from ..scenario import load_scenario
-    from .fixed import FixedHorizonConfig, plan_fixed_horizon
 
-    out = _out_path(args.output)
+    out = writable(args.output, (".json",))
     sc = load_scenario(args.scenario)
     cfg = FixedHorizonConfig(N=args.N, dt=args.dt, time_limit=args.time_limit, node_limit=args.node_limit,
                              boxes=args.boxes, method=args.method)
     pl = plan_fixed_horizon(sc, cfg)
-    blob = {"format": "uavtraj-milp-fixed/1", "status": pl.status, "cost": None if not np.isfinite(pl.cost) else pl.cost,
-            "bound": None if not np.isfinite(pl.bound) else pl.bound, "solve_time": pl.solve_time,
-            "reached": pl.reached.tolist(), "N": cfg.N, "dt": cfg.dt}
-    if pl.positions is not None:
-        blob["vehicles"] = [{"t": (cfg.dt * np.arange(cfg.N + 1)).tolist(), "x": pl.positions[k, :, 0].tolist(),
-                             "y": pl.positions[k, :, 1].tolist(), "vx": pl.velocities[k, :, 0].tolist(),
-                             "vy": pl.velocities[k, :, 1].tolist()} for k in range(pl.positions.shape[0])]
-    write_json(out, blob)
+    write_json(out, _fixed_json(pl, cfg))
     print(f"wrote {out}: {pl.status}, cost {pl.cost:.6g}, {pl.solve_time:.2f} s, reached {pl.reached.tolist()}")
     return 0 if pl.positions is not None and bool(pl.reached.all()) else 1
 
 
-def add_parser(sub) -> None:
-    """Add ``milp rhc`` and ``milp fixed`` to the ``uavtraj`` subcommands."""
-    from ..cli import Num
+def _fixed_json(pl: Any, cfg: Any) -> dict[str, Any]:
+    """The ``uavtraj-milp-fixed/1`` file of a fixed-horizon plan: status, cost, bound, and each vehicle's
+    times [s], positions [km] and velocities [m/s] when the solve found a plan."""
+    import numpy as np
 
+    blob: dict[str, Any] = {"format": "uavtraj-milp-fixed/1", "status": pl.status,
+                            "cost": None if not np.isfinite(pl.cost) else pl.cost,
+                            "bound": None if not np.isfinite(pl.bound) else pl.bound, "solve_time": pl.solve_time,
+                            "reached": pl.reached.tolist(), "N": cfg.N, "dt": cfg.dt}
+    if pl.positions is not None:
+        blob["vehicles"] = [{"t": (cfg.dt * np.arange(cfg.N + 1)).tolist(), "x": pl.positions[k, :, 0].tolist(),
+                             "y": pl.positions[k, :, 1].tolist(), "vx": pl.velocities[k, :, 0].tolist(),
+                             "vy": pl.velocities[k, :, 1].tolist()} for k in range(pl.positions.shape[0])]
+    return blob
+
+
+def add_parser(sub: Any) -> None:
+    """Add ``milp rhc`` and ``milp fixed`` to the subparsers ``sub`` of ``uavtraj``."""
     mp = sub.add_parser("milp", help="MILP trajectory planning (thesis chapter 4), written as JSON")
-    ms = mp.add_subparsers(dest="milp_command", metavar="PLANNER", parser_class=type(mp))
+    ms = mp.add_subparsers(dest="milp_command", metavar="PLANNER", parser_class=Parser)
     r = ms.add_parser("rhc", help="receding-horizon plan of a scenario file")
     r.add_argument("scenario")
     r.add_argument("-o", "--output", required=True, help="output .json")
@@ -99,7 +99,7 @@ def add_parser(sub) -> None:
                    help="terminal cost: 1-norm to the goal (none, the thesis) or to the visibility-graph aim point")
     r.add_argument("--vehicle", type=Num(int, 0, 10_000), default=None, help="plan only this vehicle (index)")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
-    r.set_defaults(func=_cmd_rhc)
+    r.set_defaults(func=_rhc)
     f = ms.add_parser("fixed", help="one fixed-horizon MILP from the start")
     f.add_argument("scenario")
     f.add_argument("-o", "--output", required=True, help="output .json")
@@ -111,4 +111,4 @@ def add_parser(sub) -> None:
                    help="branch-and-bound node budget (deterministic; default none)")
     f.add_argument("--boxes", choices=["hard", "radius", "printed"], default="hard")
     f.add_argument("--method", choices=["disjunctive", "highs"], default="disjunctive")
-    f.set_defaults(func=_cmd_fixed)
+    f.set_defaults(func=_fixed)
