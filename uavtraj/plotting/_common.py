@@ -1,10 +1,21 @@
-"""Shared plotting helpers: no pyplot state is changed beyond creating figures."""
+"""Shared plotting helpers: no pyplot state is changed beyond creating figures.
+
+>>> import numpy as np
+>>> fig, ax = fig_ax()
+>>> patches = draw_threats(ax, np.array([[0.0, 0.0], [5.0, 1.0]]), np.array([2.0, 1.5]))
+>>> len(ax.patches), [float(p.radius) for p in patches]
+(2, [2.0, 1.5])
+>>> len(draw_boxes(ax, [(0.0, 1.0, 0.0, 2.0)])), len(ax.patches)
+(1, 3)
+"""
 
 from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["fig_ax", "draw_threats", "draw_mission"]
+import numpy as np
+
+__all__ = ["fig_ax", "draw_threats", "draw_boxes", "draw_mission", "placeholder"]
 
 
 def fig_ax(ax: Any = None, *, figsize: tuple[float, float] = (6.0, 5.0), projection: str | None = None):
@@ -18,20 +29,88 @@ def fig_ax(ax: Any = None, *, figsize: tuple[float, float] = (6.0, 5.0), project
     return fig, ax
 
 
-def draw_threats(ax: Any, threats: Any, *, t: float = 0.0, labels: bool = False, **kw: Any) -> None:
-    """Draw each active threat as its nominal-range circle and a marker at the radar."""
-    from matplotlib.patches import Circle
+def draw_threats(ax: Any, threats: Any, ranges: Any = None, *, t: float | None = 0.0, labels: bool = False,
+                 marker: str | None = "^", active_from: Any = None, **kw: Any) -> list[Any]:
+    """Draw threats as their nominal-range circles, with a marker at each radar.
 
+    Parameters
+    ----------
+    ax : matplotlib Axes
+        A 2D axes (circles are patches) or a 3D axes (circles are lines in the plane z = 0).
+    threats : sequence of Threat, or array (n, 2)
+        :class:`~uavtraj.scenario.Threat` objects (drawn where they are at time ``t``,
+        inactive ones left out), or the radar centres [km] when ``ranges`` is given.
+    ranges : array (n,), optional
+        Nominal ranges [km] of the centres ``threats``.
+    t : float or None
+        Time [s]; with ``active_from``, a threat that appears later than ``t`` is left
+        out (``None``: every threat is drawn).
+    labels : bool
+        Number the threats 1, 2, ...
+    marker : str or None
+        Marker at each radar (``None``: no marker).
+    active_from : array (n,), optional
+        Time [s] each threat of ``threats``/``ranges`` appears: those with ``active_from > 0``
+        are pop-ups, drawn dashed and annotated with that time.
+    **kw
+        Circle style (default: red, unfilled, dashed, ``lw=1``).
+
+    Returns
+    -------
+    list
+        The circles drawn (patches, or lines on a 3D axes).
+    """
     style = {"fill": False, "color": "tab:red", "lw": 1.0, "ls": "--"}
     style.update(kw)
-    for i, th in enumerate(threats):
-        if not th.is_active(t):
-            continue
-        x, y = th.position_at(t)[:2]
-        ax.add_patch(Circle((x, y), th.range_at(t), **style))
-        ax.plot([x], [y], marker="^", color=style["color"], ms=4, ls="none")
+    if ranges is None:
+        tt = 0.0 if t is None else t
+        live = [th for th in threats if th.is_active(tt)]
+        idx = [i for i, th in enumerate(threats) if th.is_active(tt)]
+        centres = np.array([th.position_at(tt)[:2] for th in live], dtype=float).reshape(-1, 2)
+        radii = np.array([th.range_at(tt) for th in live], dtype=float)
+        since = np.zeros(len(live))
+    else:
+        centres = np.asarray(threats, dtype=float).reshape(-1, 2)
+        radii = np.asarray(ranges, dtype=float).reshape(-1)
+        since = np.zeros(len(radii)) if active_from is None else np.asarray(active_from, dtype=float).reshape(-1)
+        idx = list(range(len(radii)))
+        if t is not None and active_from is not None:
+            keep = [i for i in idx if not (since[i] > 0 and t < since[i])]
+            centres, radii, since, idx = centres[keep], radii[keep], since[keep], keep
+    three_d = getattr(ax, "name", "") == "3d"
+    out = []
+    for (x, y), r, t0, i in zip(centres, radii, since, idx):
+        popup = active_from is not None and t0 > 0
+        st = dict(style, ls="--") if popup else style
+        if three_d:
+            ang = np.linspace(0.0, 2.0 * np.pi, 49)
+            out += ax.plot(x + r * np.cos(ang), y + r * np.sin(ang), 0.0 * ang, color=st["color"], lw=st["lw"],
+                           ls=st["ls"])
+        else:
+            from matplotlib.patches import Circle
+
+            out.append(ax.add_patch(Circle((x, y), r, **st)))
+        if marker is not None and not three_d:
+            ax.plot([x], [y], marker=marker, color=st["color"], ms=4, ls="none")
         if labels:
             ax.annotate(str(i + 1), (x, y), fontsize=7, xytext=(3, 3), textcoords="offset points")
+        if popup:
+            ax.annotate(f"pop-up {t0:.0f} s", (x, y), fontsize=6, xytext=(3, -8), textcoords="offset points",
+                        color=st["color"])
+    return out
+
+
+def draw_boxes(ax: Any, rects: Any, **kw: Any) -> list[Any]:
+    """Draw axis-aligned boxes ``(x0, x1, y0, y1)`` [km] (the MILP's obstacles); returns the patches.
+
+    ``**kw`` is the rectangle style (default: filled light grey, dark edge, ``lw=0.8``).
+    """
+    from matplotlib.patches import Rectangle
+
+    style = {"fill": True, "facecolor": "0.85", "edgecolor": "0.3", "lw": 0.8}
+    style.update(kw)
+    return [ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, **style))
+            for x0, x1, y0, y1 in np.asarray(rects, dtype=float).reshape(-1, 4)]
 
 
 def draw_mission(ax: Any, scenario: Any) -> None:
@@ -41,3 +120,11 @@ def draw_mission(ax: Any, scenario: Any) -> None:
         for p in v.targets:
             ax.plot(*p[:2], "D", color="tab:purple", ms=5)
         ax.plot(*v.goal[:2], "*", color="black", ms=10)
+
+
+def placeholder(text: str, ax: Any = None, *, figsize: tuple[float, float] = (6.0, 4.6)):
+    """``(fig, ax)``: an axes without frame that says ``text`` (a figure whose data was not computed)."""
+    fig, ax = fig_ax(ax, figsize=figsize)
+    ax.text(0.5, 0.5, text, ha="center", va="center", transform=ax.transAxes, fontsize=9)
+    ax.set_axis_off()
+    return fig, ax

@@ -1,14 +1,21 @@
 """Figures of thesis chapter 3 (optimal control) and of the certificates that go with them.
 
-Each ``fig_3_N(result=None, ax=None) -> (fig, ax)`` redraws thesis figure 3.N from the
-result of its registry target (computed when ``result`` is None).  The extra functions
-draw the book's certificates: mesh refinement, the forward integration of the heading
-law, cost against the allowed detour, the multi-start classes and terrain following.
+Each ``fig_3_N(..., ax=None) -> (fig, ax)`` redraws thesis figure 3.N from paths [km] and
+costs (thesis normalisation); the registry targets of :mod:`uavtraj.reproduce.ch3_ocp`
+adapt their results to these arguments.  The extra functions draw the book's
+certificates: mesh refinement, the forward integration of the heading law, cost against
+the allowed detour, the multi-start classes and terrain following.
+
+>>> import numpy as np
+>>> arc = np.column_stack([np.cos(np.linspace(0, 0.7, 20)), np.sin(np.linspace(0, 0.7, 20))])
+>>> fig, ax = fig_3_3(arc, arc)
+>>> np.array_equal(ax.lines[0].get_xydata(), arc), ax.get_xlabel()
+(True, 'x [km]')
 """
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 
@@ -20,20 +27,11 @@ __all__ = ["fig_3_3", "fig_3_4", "fig_3_5", "fig_3_10", "fig_3_11", "fig_3_12", 
            "terrain_following"]
 
 
-def _result(result: Any, target: str) -> Any:
-    if result is None:
-        from ..reproduce import run
-
-        result = run(target)
-    return result
-
-
 # -- single radar -------------------------------------------------------------------------------------------
-def _single(result: Any, target: str, ax: Any, title: str):
-    r = _result(result, target)
+def _single(closed: Any, shooting: Any, ax: Any, title: str):
     fig, ax = fig_ax(ax, figsize=(5.0, 4.6))
-    closed = np.asarray(r.data["closed"])
-    shot = np.asarray(r.data["shooting"])
+    closed = np.asarray(closed)
+    shot = np.asarray(shooting)
     ax.plot(closed[:, 0], closed[:, 1], "-", color="tab:blue", lw=2, label="closed form (3.6.76)")
     k = max(1, len(shot) // 25)
     ax.plot(shot[::k, 0], shot[::k, 1], "o", color="tab:orange", ms=4, mfc="none", label="indirect shooting")
@@ -49,30 +47,52 @@ def _single(result: Any, target: str, ax: Any, title: str):
     return fig, ax
 
 
-def fig_3_3(result: Any = None, ax: Any = None):
-    """Fig. 3.3: the least-exposure path past one radar (R0 = 1, Rf = 1.5, theta_f = 40 deg)."""
-    return _single(result, "fig-3.3", ax, r"$R_0=1,\ R_f=1.5,\ \theta_f=40^\circ$")
+def fig_3_3(closed: Any, shooting: Any, ax: Any = None):
+    """Fig. 3.3: the least-exposure path past one radar at the origin (R0 = 1, Rf = 1.5, theta_f = 40 deg).
+
+    Parameters
+    ----------
+    closed : array (n, 2)
+        The closed-form extremal (eq. 3.6.76) [km], from A to B.
+    shooting : array (m, 2)
+        The path of indirect shooting on the heading law (eq. 3.5.59) [km] (every
+        ``m // 25``-th point is marked).
+    ax : matplotlib Axes, optional
+
+    Returns
+    -------
+    (fig, ax)
+    """
+    return _single(closed, shooting, ax, r"$R_0=1,\ R_f=1.5,\ \theta_f=40^\circ$")
 
 
-def fig_3_4(result: Any = None, ax: Any = None):
-    """Fig. 3.4: R0 = Rf = 1, theta_f = 45 deg (symmetric, Theorem 2)."""
-    return _single(result, "fig-3.4", ax, r"$R_0=R_f=1,\ \theta_f=45^\circ$")
+def fig_3_4(closed: Any, shooting: Any, ax: Any = None):
+    """Fig. 3.4: R0 = Rf = 1, theta_f = 45 deg (symmetric, Theorem 2); arguments as :func:`fig_3_3`."""
+    return _single(closed, shooting, ax, r"$R_0=R_f=1,\ \theta_f=45^\circ$")
 
 
-def fig_3_5(result: Any = None, ax: Any = None):
-    """Fig. 3.5: theta_f = 0, the radial segment."""
-    fig, ax = _single(result, "fig-3.5", ax, r"$\theta_f = 0$: $R_0=1,\ R_f=2$")
+def fig_3_5(closed: Any, shooting: Any, ax: Any = None):
+    """Fig. 3.5: theta_f = 0, the radial segment; arguments as :func:`fig_3_3`."""
+    fig, ax = _single(closed, shooting, ax, r"$\theta_f = 0$: $R_0=1,\ R_f=2$")
     ax.set_ylim(-0.6, 0.6)
     return fig, ax
 
 
-def single_radar_cost(result: Any = None, ax: Any = None):
-    """J*(theta_f) of the closed form (3.6.81) with its limit (3.6.83) at 60 deg."""
-    r = _result(result, "fig-3.3")
+def single_radar_cost(theta_f: Any, cost: Any, limit: float, ax: Any = None):
+    """J*(theta_f) of the closed form (eq. 3.6.81) with its limit (eq. 3.6.83) at 60 deg.
+
+    Parameters
+    ----------
+    theta_f : array
+        End angles [rad].
+    cost : array
+        Optimal cost at each end angle (unit speed and strength).
+    limit : float
+        The limit of the cost as theta_f -> 60 deg (eq. 3.6.83).
+    """
     fig, ax = fig_ax(ax, figsize=(5.0, 3.4))
-    th = np.degrees(np.asarray(r.data["theta_grid"]))
-    ax.plot(th, np.asarray(r.data["cost_curve"]), color="tab:blue", label=r"$J^*(\theta_f)$ (3.6.81)")
-    ax.axhline(float(r.data["cost_limit"]), color="tab:red", ls="--", lw=1, label="limit (3.6.83)")
+    ax.plot(np.degrees(np.asarray(theta_f)), np.asarray(cost), color="tab:blue", label=r"$J^*(\theta_f)$ (3.6.81)")
+    ax.axhline(float(limit), color="tab:red", ls="--", lw=1, label="limit (3.6.83)")
     ax.axvline(60.0, color="0.5", ls=":", lw=1)
     ax.set_xlabel(r"$\theta_f$ [deg]")
     ax.set_ylabel(r"$J^*$ (unit speed and strength)")
@@ -81,35 +101,28 @@ def single_radar_cost(result: Any = None, ax: Any = None):
 
 
 # -- two radars ---------------------------------------------------------------------------------------------
-def _param(rows: list[dict]) -> str:
-    for k in ("P", "Q", "R"):
-        if rows and k in rows[0]:
-            return k
-    return "value"
-
-
-def _paths(result: Any, target: str, ax: Any, title: str, *, zoom: float | None = 1.0):
+def _paths(values: Any, paths: Sequence[Any], radars: Sequence[Any], comparisons: Sequence[Any], param: str,
+           ax: Any, title: str, *, zoom: float | None = 1.0):
     import matplotlib as mpl
 
-    r = _result(result, target)
     fig, ax = fig_ax(ax, figsize=(6.4, 4.8))
-    vals = np.asarray(r.data["values"])
+    vals = np.asarray(values)
     cmap = mpl.colormaps["viridis"]
     norm = mpl.colors.Normalize(vals.min(), vals.max())
     for i, v in enumerate(vals):
         c = cmap(norm(v))
-        P = np.asarray(r.data[f"path_{i}"])
+        P = np.asarray(paths[i])
         ax.plot(P[:, 0], P[:, 1], "-", color=c, lw=1.4)
-        rad = np.asarray(r.data[f"radars_{i}"])
+        rad = np.asarray(radars[i])
         ax.plot(rad[:, 0], rad[:, 1], "^", color=c, ms=6, mec="k", mew=0.4)
         if i in (0, len(vals) - 1):
-            C = np.asarray(r.data[f"comp_{i}"])
+            C = np.asarray(comparisons[i])
             ax.plot(C[:, 0], C[:, 1], "--", color=c, lw=0.9)
     sm = mpl.cm.ScalarMappable(norm=norm, cmap=cmap)
-    fig.colorbar(sm, ax=ax, label=_param(r.rows))
+    fig.colorbar(sm, ax=ax, label=param)
     ax.set_aspect("equal", adjustable="box")
     if zoom is not None:
-        P0 = np.asarray(r.data["path_0"])
+        P0 = np.asarray(paths[0])
         ax.set_xlim(-5.0, 25.0)
         span = max(12.0, float(np.max(np.abs(P0[:, 1]))) + 3.0) * zoom
         ax.set_ylim(-span, span)
@@ -119,103 +132,170 @@ def _paths(result: Any, target: str, ax: Any, title: str, *, zoom: float | None 
     return fig, ax
 
 
-def _costs(result: Any, target: str, ax: Any, title: str, *, log: bool = False):
-    r = _result(result, target)
+_PATHS_DOC = """
+
+    Parameters
+    ----------
+    values : array (k,)
+        The varied parameter ({p}) of each path [km] (the colour scale).
+    paths : sequence of k arrays (n, 2)
+        The optimal path for each value [km].
+    radars : sequence of k arrays (2, 2)
+        The two radars for each value [km].
+    comparisons : sequence of k arrays (m, 2)
+        The comparison path for each value [km] (the first and the last are drawn dashed).
+    param : str
+        Name of the parameter (the colour-bar label).
+    ax : matplotlib Axes, optional
+
+    Returns
+    -------
+    (fig, ax)
+    """
+
+
+def _costs(x: Any, J_opt: Any, J_comp: Any, J_line: Any, printed: Mapping[str, Any] | None, param: str, ax: Any,
+           title: str, *, log: bool = False):
     fig, ax = fig_ax(ax, figsize=(6.0, 4.0))
-    rows = r.rows
-    k = _param(rows)
-    x = np.array([row[k] for row in rows])
-    opt = "J_dis" if "J_dis" in rows[0] else "J_opt"
-    ax.plot(x, [row[opt] for row in rows], "o-", color="tab:blue", label="optimal (ours, exact)")
-    ax.plot(x, [row["J_comp"] for row in rows], "s-", color="tab:green", label="comparison path")
-    ax.plot(x, [row["J_line"] for row in rows], "d-", color="tab:red", label="straight line")
-    if "J_dis_thesis" in rows[0]:
-        ax.plot(x, [row["J_dis_thesis"] for row in rows], "x", color="tab:blue", ms=8, label=r"thesis $J^*_{dis}$")
-        ax.plot(x, [row["J_grad_thesis"] for row in rows], "+", color="tab:purple", ms=8,
+    x = np.asarray(x)
+    ax.plot(x, np.asarray(J_opt), "o-", color="tab:blue", label="optimal (ours, exact)")
+    ax.plot(x, np.asarray(J_comp), "s-", color="tab:green", label="comparison path")
+    ax.plot(x, np.asarray(J_line), "d-", color="tab:red", label="straight line")
+    if printed is not None:
+        ax.plot(x, np.asarray(printed["J_dis"]), "x", color="tab:blue", ms=8, label=r"thesis $J^*_{dis}$")
+        ax.plot(x, np.asarray(printed["J_grad"]), "+", color="tab:purple", ms=8,
                 label=r"thesis $J^*_{grad}$ ($= J^*_{dis}/2$)")
-        ax.plot(x, [row["J_comp_thesis"] for row in rows], "x", color="tab:green", ms=6, label="thesis comparison")
-        ax.plot(x, [row["J_line_thesis"] for row in rows], "x", color="tab:red", ms=6, label="thesis line")
+        ax.plot(x, np.asarray(printed["J_comp"]), "x", color="tab:green", ms=6, label="thesis comparison")
+        ax.plot(x, np.asarray(printed["J_line"]), "x", color="tab:red", ms=6, label="thesis line")
     if log:
         ax.set_yscale("log")
-    ax.set_xlabel(f"{k} [km]")
+    ax.set_xlabel(f"{param} [km]")
     ax.set_ylabel("cost (thesis normalisation)")
     ax.set_title(title, fontsize=9)
     ax.legend(fontsize=7)
     return fig, ax
 
 
-def fig_3_10(result: Any = None, ax: Any = None):
-    """Fig. 3.10: optimal trajectories, equal powers, scenario 1 (P varied)."""
-    return _paths(result, "fig-3.10", ax, "equal powers, scenario 1")
+_COSTS_DOC = """
+
+    Parameters
+    ----------
+    x : array (k,)
+        The varied parameter ({p}) [km].
+    J_opt, J_comp, J_line : array (k,)
+        Cost of our optimal path, of the comparison path and of the straight line (thesis
+        normalisation: twice the exposure at unit speed and strength).
+    printed : mapping, optional
+        The printed columns ``J_dis``, ``J_grad``, ``J_comp``, ``J_line`` (arrays (k,)), drawn
+        as crosses.
+    param : str
+        Name of the parameter (the x label).
+    ax : matplotlib Axes, optional
+
+    Returns
+    -------
+    (fig, ax)
+    """
 
 
-def fig_3_11(result: Any = None, ax: Any = None):
-    """Fig. 3.11: optimal trajectories, unequal powers (2:1), scenario 1."""
-    return _paths(result, "fig-3.11", ax, r"$\alpha_1/\alpha_2 = 2$, scenario 1")
+def fig_3_10(values: Any, paths: Any, radars: Any, comparisons: Any, *, param: str = "P", ax: Any = None):
+    return _paths(values, paths, radars, comparisons, param, ax, "equal powers, scenario 1")
 
 
-def fig_3_12(result: Any = None, ax: Any = None):
-    """Fig. 3.12: costs against P, equal powers, with the printed table 3.2."""
-    return _costs(result, "fig-3.12", ax, "equal powers, scenario 1")
+def fig_3_11(values: Any, paths: Any, radars: Any, comparisons: Any, *, param: str = "P", ax: Any = None):
+    return _paths(values, paths, radars, comparisons, param, ax, r"$\alpha_1/\alpha_2 = 2$, scenario 1")
 
 
-def fig_3_13(result: Any = None, ax: Any = None):
-    """Fig. 3.13: costs against P, unequal powers."""
-    return _costs(result, "fig-3.13", ax, r"$\alpha_1/\alpha_2 = 2$, scenario 1")
+def fig_3_12(x: Any, J_opt: Any, J_comp: Any, J_line: Any, *, printed: Mapping[str, Any] | None = None,
+             param: str = "P", ax: Any = None):
+    return _costs(x, J_opt, J_comp, J_line, printed, param, ax, "equal powers, scenario 1")
 
 
-def fig_3_14(result: Any = None, ax: Any = None):
-    """Fig. 3.14: optimal trajectories, equal powers, scenario 2 (Q varied); far-out paths clipped."""
-    return _paths(result, "fig-3.14", ax, "equal powers, scenario 2", zoom=2.5)
+def fig_3_13(x: Any, J_opt: Any, J_comp: Any, J_line: Any, *, printed: Mapping[str, Any] | None = None,
+             param: str = "P", ax: Any = None):
+    return _costs(x, J_opt, J_comp, J_line, printed, param, ax, r"$\alpha_1/\alpha_2 = 2$, scenario 1")
 
 
-def fig_3_15(result: Any = None, ax: Any = None):
-    """Fig. 3.15: optimal trajectories, unequal powers, scenario 2; far-out paths clipped."""
-    return _paths(result, "fig-3.15", ax, r"$\alpha_1/\alpha_2 = 2$, scenario 2", zoom=2.5)
+def fig_3_14(values: Any, paths: Any, radars: Any, comparisons: Any, *, param: str = "Q", ax: Any = None):
+    return _paths(values, paths, radars, comparisons, param, ax, "equal powers, scenario 2", zoom=2.5)
 
 
-def fig_3_16(result: Any = None, ax: Any = None):
-    """Fig. 3.16: costs against Q, equal powers, with the printed table 3.3 (log scale)."""
-    return _costs(result, "fig-3.16", ax, "equal powers, scenario 2", log=True)
+def fig_3_15(values: Any, paths: Any, radars: Any, comparisons: Any, *, param: str = "Q", ax: Any = None):
+    return _paths(values, paths, radars, comparisons, param, ax, r"$\alpha_1/\alpha_2 = 2$, scenario 2", zoom=2.5)
 
 
-def fig_3_17(result: Any = None, ax: Any = None):
-    """Fig. 3.17: costs against Q, unequal powers (log scale)."""
-    return _costs(result, "fig-3.17", ax, r"$\alpha_1/\alpha_2 = 2$, scenario 2", log=True)
+def fig_3_16(x: Any, J_opt: Any, J_comp: Any, J_line: Any, *, printed: Mapping[str, Any] | None = None,
+             param: str = "Q", ax: Any = None):
+    return _costs(x, J_opt, J_comp, J_line, printed, param, ax, "equal powers, scenario 2", log=True)
 
 
-def fig_3_18(result: Any = None, ax: Any = None):
-    """Fig. 3.18: optimal trajectories, equal powers, scenario 3 (R varied)."""
-    return _paths(result, "fig-3.18", ax, "equal powers, scenario 3")
+def fig_3_17(x: Any, J_opt: Any, J_comp: Any, J_line: Any, *, printed: Mapping[str, Any] | None = None,
+             param: str = "Q", ax: Any = None):
+    return _costs(x, J_opt, J_comp, J_line, printed, param, ax, r"$\alpha_1/\alpha_2 = 2$, scenario 2", log=True)
 
 
-def fig_3_19(result: Any = None, ax: Any = None):
-    """Fig. 3.19: optimal trajectories, unequal powers, scenario 3."""
-    return _paths(result, "fig-3.19", ax, r"$\alpha_1/\alpha_2 = 2$, scenario 3")
+def fig_3_18(values: Any, paths: Any, radars: Any, comparisons: Any, *, param: str = "R", ax: Any = None):
+    return _paths(values, paths, radars, comparisons, param, ax, "equal powers, scenario 3")
 
 
-def fig_3_20(result: Any = None, ax: Any = None):
-    """Fig. 3.20: costs against R, equal powers, with the printed table 3.4."""
-    return _costs(result, "fig-3.20", ax, "equal powers, scenario 3")
+def fig_3_19(values: Any, paths: Any, radars: Any, comparisons: Any, *, param: str = "R", ax: Any = None):
+    return _paths(values, paths, radars, comparisons, param, ax, r"$\alpha_1/\alpha_2 = 2$, scenario 3")
 
 
-def fig_3_21(result: Any = None, ax: Any = None):
-    """Fig. 3.21: costs against R, unequal powers."""
-    return _costs(result, "fig-3.21", ax, r"$\alpha_1/\alpha_2 = 2$, scenario 3")
+def fig_3_20(x: Any, J_opt: Any, J_comp: Any, J_line: Any, *, printed: Mapping[str, Any] | None = None,
+             param: str = "R", ax: Any = None):
+    return _costs(x, J_opt, J_comp, J_line, printed, param, ax, "equal powers, scenario 3")
+
+
+def fig_3_21(x: Any, J_opt: Any, J_comp: Any, J_line: Any, *, printed: Mapping[str, Any] | None = None,
+             param: str = "R", ax: Any = None):
+    return _costs(x, J_opt, J_comp, J_line, printed, param, ax, r"$\alpha_1/\alpha_2 = 2$, scenario 3")
+
+
+for _f, _what, _p in ((fig_3_10, "Fig. 3.10: optimal trajectories, equal powers, scenario 1", "P"),
+                      (fig_3_11, "Fig. 3.11: optimal trajectories, unequal powers (2:1), scenario 1", "P"),
+                      (fig_3_14, "Fig. 3.14: optimal trajectories, equal powers, scenario 2; far-out paths clipped",
+                       "Q"),
+                      (fig_3_15, "Fig. 3.15: optimal trajectories, unequal powers, scenario 2; far-out paths clipped",
+                       "Q"),
+                      (fig_3_18, "Fig. 3.18: optimal trajectories, equal powers, scenario 3", "R"),
+                      (fig_3_19, "Fig. 3.19: optimal trajectories, unequal powers, scenario 3", "R")):
+    _f.__doc__ = _what + "." + _PATHS_DOC.format(p=_p)
+for _f, _what, _p in ((fig_3_12, "Fig. 3.12: costs against P, equal powers, with the printed table 3.2", "P"),
+                      (fig_3_13, "Fig. 3.13: costs against P, unequal powers", "P"),
+                      (fig_3_16, "Fig. 3.16: costs against Q, equal powers, with the printed table 3.3 (log scale)",
+                       "Q"),
+                      (fig_3_17, "Fig. 3.17: costs against Q, unequal powers (log scale)", "Q"),
+                      (fig_3_20, "Fig. 3.20: costs against R, equal powers, with the printed table 3.4", "R"),
+                      (fig_3_21, "Fig. 3.21: costs against R, unequal powers", "R")):
+    _f.__doc__ = _what + "." + _COSTS_DOC.format(p=_p)
 
 
 # -- certificates -------------------------------------------------------------------------------------------
-def mesh_refinement(result: Any = None, ax: Any = None):
-    """Convergence at P = 10: |J_n - J_bvp|, path distance to the BVP extremal and heading-law residual vs n."""
-    r = _result(result, "table-3.2")
+def mesh_refinement(n: Any, J: Any, J_ref: float, path_difference: Any, law_residual: Any, ax: Any = None):
+    """Convergence at P = 10: |J_n - J_bvp|, path distance to the BVP extremal and heading-law residual vs n.
+
+    Parameters
+    ----------
+    n : array (k,)
+        Segments of each mesh.
+    J : array (k,)
+        Direct cost on each mesh (thesis normalisation).
+    J_ref : float
+        Cost of the extremal of the boundary-value problem of the heading law (eq. 3.5.58).
+    path_difference : array (k,)
+        Largest distance of each direct path to that extremal [km].
+    law_residual : array (k,)
+        Relative residual of the heading law (eq. 3.5.59) along each direct path.
+    """
     fig, ax = fig_ax(ax, figsize=(5.6, 4.0))
-    n = np.asarray(r.data["mesh_n"], dtype=float)
-    jb = float(np.asarray(r.data["J_bvp"])[-1])
-    ax.loglog(n, np.abs(np.asarray(r.data["mesh_J"]) - jb) / jb, "o-", label=r"$|J_n - J_{bvp}| / J_{bvp}$")
-    ax.loglog(n, np.asarray(r.data["bvp_path_difference"]), "s-", label="max distance to the BVP extremal [km]")
-    ax.loglog(n, np.asarray(r.data["law_residual"]), "d-", label="heading-law residual (relative)")
-    ax.loglog(n, 0.5 * (n / n[0]) ** -2.0 * np.asarray(r.data["law_residual"])[0] * 2, "k:", lw=1,
-              label=r"slope $-2$")
+    n = np.asarray(n, dtype=float)
+    jb = float(J_ref)
+    res = np.asarray(law_residual)
+    ax.loglog(n, np.abs(np.asarray(J) - jb) / jb, "o-", label=r"$|J_n - J_{bvp}| / J_{bvp}$")
+    ax.loglog(n, np.asarray(path_difference), "s-", label="max distance to the BVP extremal [km]")
+    ax.loglog(n, res, "d-", label="heading-law residual (relative)")
+    ax.loglog(n, 0.5 * (n / n[0]) ** -2.0 * res[0] * 2, "k:", lw=1, label=r"slope $-2$")
     ax.set_xticks(n, [str(int(v)) for v in n])
     ax.minorticks_off()
     ax.set_xlabel("segments n")
@@ -223,15 +303,20 @@ def mesh_refinement(result: Any = None, ax: Any = None):
     return fig, ax
 
 
-def forward_deviation(result: Any = None, ax: Any = None):
-    """Distance between the direct path and the heading law integrated from its initial heading."""
-    r = _result(result, "table-3.2")
+def forward_deviation(deviations: Mapping[int, Any], ax: Any = None, *, min_n: int = 50):
+    """Distance between the direct path and the heading law integrated from its initial heading.
+
+    Parameters
+    ----------
+    deviations : mapping
+        Mesh size n -> distance [km] of the integrated path to the direct one, sampled
+        evenly along the path; meshes with fewer than ``min_n`` segments are left out.
+    """
     fig, ax = fig_ax(ax, figsize=(5.6, 4.0))
-    for n in np.asarray(r.data["mesh_n"]):
-        key = f"forward_{int(n)}"
-        if key not in r.data or int(n) < 50:
+    for n, d in deviations.items():
+        if int(n) < min_n:
             continue
-        d = np.asarray(r.data[key], dtype=float)
+        d = np.asarray(d, dtype=float)
         s = np.linspace(0.0, 1.0, len(d))
         ax.semilogy(s, np.where(d > 0, d, np.nan), label=f"n = {int(n)}")
     ax.set_xlabel("fraction of the path length")
@@ -241,23 +326,38 @@ def forward_deviation(result: Any = None, ax: Any = None):
     return fig, ax
 
 
-def detour(result: Any = None, ax: Any = None):
-    """Optimal cost under a length bound l <= L against L, per passing class (Q = 10 = P = 10, and Q = 6.5)."""
-    r = _result(result, "table-3.3")
+#: Colour and legend of each passing class of :func:`detour` (Q = 10).
+_DETOUR_CLASSES = {"between": ("tab:blue", "between the radars, Q = 10"),
+                   "around-right": ("tab:red", "around both, Q = 10"),
+                   "crossed": ("tab:green", "crossed, Q = 10")}
+
+
+def detour(sweeps: Mapping[str, tuple[Any, Any, Any, Any]], between_q65: tuple[Any, Any, Any], ax: Any = None):
+    """Optimal cost under a length bound l <= L against L, per passing class (Q = 10 = P = 10, and Q = 6.5).
+
+    Parameters
+    ----------
+    sweeps : mapping
+        Passing class (``"between"``, ``"around-right"``, ``"crossed"``) -> ``(L, J, active,
+        classes)``: the length bounds [km], the optimal cost under each, whether the bound is
+        active, and the passing class the solution ended in (points that left their class are
+        not drawn).
+    between_q65 : tuple
+        ``(L, J, active)`` of the between-the-radars class at Q = 6.5.
+    """
     fig, ax = fig_ax(ax, figsize=(6.0, 4.0))
-    L = np.asarray(r.data["sweep_L"])
-    styles = {"between": ("tab:blue", "between the radars, Q = 10"), "around-right": ("tab:red", "around both, Q = 10"),
-              "crossed": ("tab:green", "crossed, Q = 10")}
-    for label, (c, text) in styles.items():
-        Lc = np.asarray(r.data[f"sweep_{label}_L"])
-        J = np.asarray(r.data[f"sweep_{label}_J"])
-        act = np.asarray(r.data[f"sweep_{label}_active"], dtype=bool)
-        same = np.array([k == label for k in r.data[f"sweep_{label}_class"]], dtype=bool)  # stayed in its class
+    for label, (c, text) in _DETOUR_CLASSES.items():
+        if label not in sweeps:
+            continue
+        Lc, J, act, cls = sweeps[label]
+        Lc, J = np.asarray(Lc), np.asarray(J)
+        act = np.asarray(act, dtype=bool)
+        same = np.array([k == label for k in cls], dtype=bool)  # stayed in its class
         ax.plot(Lc[same], J[same], "-", color=c, label=text)
         ax.plot(Lc[same & act], J[same & act], "o", color=c, ms=4)
         ax.plot(Lc[same & ~act], J[same & ~act], "o", color=c, ms=5, mfc="white")
-    J = np.asarray(r.data["sweep_q65_J"])
-    act = np.asarray(r.data["sweep_q65_active"], dtype=bool)
+    L, J, act = (np.asarray(v) for v in between_q65)
+    act = act.astype(bool)
     ax.plot(L, J, "-", color="tab:purple", label="between the radars, Q = 6.5")
     ax.plot(L[act], J[act], "o", color="tab:purple", ms=4)
     ax.plot(L[~act], J[~act], "o", color="tab:purple", ms=5, mfc="white")
@@ -273,19 +373,38 @@ def detour(result: Any = None, ax: Any = None):
     return fig, ax
 
 
-def multistart_paths(result: Any = None, ax: Any = None, *, q1: float = 0.0):
-    """The local optimum (or where IPOPT stopped) of each passing class at Q = 10, for time weight ``q1``."""
-    r = _result(result, "table-3.3")
+_MULTISTART_COLOURS = {"between": "tab:blue", "around-right": "tab:red", "around-left": "tab:orange",
+                       "crossed": "tab:green"}
+
+
+def multistart_paths(classes: Sequence[str], paths: Sequence[Any], costs: Sequence[float], lengths: Sequence[float],
+                     minimisers: Sequence[bool], *, q1: float = 0.0, radars: Any = ((5.0, 5.0), (15.0, -5.0)),
+                     ax: Any = None):
+    """The local optimum (or where IPOPT stopped) of each passing class, for time weight ``q1``.
+
+    Parameters
+    ----------
+    classes : sequence of str
+        Passing class of each run (``"between"``, ``"around-right"``, ...).
+    paths : sequence of arrays (n, 2)
+        Path of each run [km].
+    costs, lengths : sequence of float
+        Cost (thesis normalisation) and length [km] of each path.
+    minimisers : sequence of bool
+        Whether each path is a minimiser of its class.
+    q1 : float
+        The time weight of the runs (the title).
+    radars : array (2, 2)
+        The radars [km] (default: those of Q = 10).
+    """
     fig, ax = fig_ax(ax, figsize=(6.0, 4.6))
-    colours = {"between": "tab:blue", "around-right": "tab:red", "around-left": "tab:orange", "crossed": "tab:green"}
-    for row in r.data["multistart"]:
-        if row["q1"] != q1:
-            continue
-        P = np.asarray(r.data[f"ms_{q1:g}_{row['class']}"])
-        tag = "" if row["minimiser"] else " (no minimiser)"
-        ax.plot(P[:, 0], P[:, 1], color=colours.get(row["class"], "k"),
-                label=f"{row['class']}: J = {row['J_dis']:.4f}, l = {row['length']:.0f} km{tag}")
-    ax.plot([5, 15], [5, -5], "^", color="k", ms=8)
+    for cls, P, J, ln, ok in zip(classes, paths, costs, lengths, minimisers):
+        P = np.asarray(P)
+        tag = "" if ok else " (no minimiser)"
+        ax.plot(P[:, 0], P[:, 1], color=_MULTISTART_COLOURS.get(cls, "k"),
+                label=f"{cls}: J = {J:.4f}, l = {ln:.0f} km{tag}")
+    rad = np.asarray(radars, dtype=float)
+    ax.plot(rad[:, 0], rad[:, 1], "^", color="k", ms=8)
     ax.set_aspect("equal", adjustable="box")
     ax.set_xlim(-30, 50)
     ax.set_ylim(-40, 40)

@@ -1,33 +1,48 @@
-"""Figures of thesis chapter 5 (risk model, probabilistic local minimisation)."""
+"""Figures of thesis chapter 5 (risk model, probabilistic local minimisation).
+
+Every figure takes the curves, paths [km] and risk grids it draws; the registry targets of
+:mod:`uavtraj.reproduce.ch5_risk` and :mod:`uavtraj.reproduce.ch5_probabilistic` adapt
+their results to these arguments.
+
+>>> import numpy as np
+>>> x = np.linspace(0.0, 10.0, 11)
+>>> fig, ax = fig_5_1(x, [0.5, 1.0], np.vstack([x / 10, x / 20]))
+>>> len(ax.lines), [t.get_text() for t in ax.get_legend().get_texts()]
+(3, ['s = 0.5', 's = 1'])
+"""
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from ._common import fig_ax
+from ._common import draw_threats, fig_ax
 
 __all__ = ["fig_5_1", "fig_5_2", "fig_5_3", "fig_5_6", "fig_5_7", "fig_5_8", "fig_5_9", "fig_5_10", "fig_5_11",
            "fig_5_12", "fig_5_13", "fig_5_14", "fig_5_15", "fig_5_20", "fig_5_21", "fig_5_22", "fig_5_23", "fig_5_24",
-           "fig_5_25", "fig_5_26", "fig_5_27", "fig_5_28", "fig_5_29", "fig_5_30"]
+           "fig_5_25", "fig_5_26", "fig_5_27", "fig_5_28", "fig_5_29", "fig_5_30", "STRATEGY_STYLE"]
 
 
-def _result(result: Any, target: str):
-    if result is None:
-        from ..reproduce import run
+def fig_5_1(x: Any, s: Sequence[float], y: Any, ax: Any = None):
+    """Fig. 5.1: softStep(x, 5, s) (eq. 5.2.3) for each softness ``s``.
 
-        result = run(target)
-    return result
+    Parameters
+    ----------
+    x : array (n,)
+    s : sequence of k floats
+        The softness of each curve.
+    y : array (k, n)
+        softStep(x, 5, s) of each curve.
 
-
-def fig_5_1(result: Any = None, ax: Any = None):
-    """Fig. 5.1: softStep(x, 5, s) for s = 0.5, 1, 2.  Returns ``(fig, ax)``."""
-    r = _result(result, "fig-5.1")
+    Returns
+    -------
+    (fig, ax)
+    """
     fig, ax = fig_ax(ax, figsize=(5.5, 3.6))
-    x = np.asarray(r.data["x"])
-    for s, y in zip(np.asarray(r.data["s"]), np.asarray(r.data["y"])):
-        ax.plot(x, y, label=f"s = {s:g}")
+    x = np.asarray(x)
+    for sk, yk in zip(np.asarray(s), np.asarray(y)):
+        ax.plot(x, yk, label=f"s = {sk:g}")
     ax.axvline(5.0, color="0.6", lw=0.8, ls=":")
     ax.set_xlabel("x")
     ax.set_ylabel("softStep(x, 5, s)")
@@ -36,25 +51,42 @@ def fig_5_1(result: Any = None, ax: Any = None):
     return fig, ax
 
 
-def fig_5_2(result: Any = None, ax: Any = None):
-    """Fig. 5.2: hit probability of a long-range SAM (R = 65 km).  Returns ``(fig, ax)``."""
-    r = _result(result, "fig-5.2")
+def fig_5_2(ground: Any, height: Any, P: Any, ax: Any = None):
+    """Fig. 5.2: contours of the hit probability (eq. 5.2.2) of a long-range SAM in its vertical plane.
+
+    Parameters
+    ----------
+    ground : array (n,)
+        Ground range from the radar [km].
+    height : array (m,)
+        Height above the radar [km].
+    P : array (m, n)
+        Hit probability on that grid.
+    """
     fig, ax = fig_ax(ax, figsize=(6.5, 3.6))
-    g, h, P = (np.asarray(r.data[k]) for k in ("ground", "height", "P"))
-    cs = ax.contour(g, h, P, levels=[0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9], cmap="viridis")
+    cs = ax.contour(np.asarray(ground), np.asarray(height), np.asarray(P),
+                    levels=[0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9], cmap="viridis")
     ax.clabel(cs, fontsize=7, fmt="%.1f")
     ax.set_xlabel("ground range from the radar [km]")
     ax.set_ylabel("height above the radar [km]")
     return fig, ax
 
 
-def fig_5_3(result: Any = None, ax: Any = None):
-    """Fig. 5.3: crash probability for h_tree = 20 and s = 1, 2, 3.  Returns ``(fig, ax)``."""
-    r = _result(result, "fig-5.3")
+def fig_5_3(h: Any, s: Sequence[float], p: Any, ax: Any = None):
+    """Fig. 5.3: crash probability (eq. 5.2.5) for h_tree = 20 and each softness ``s``.
+
+    Parameters
+    ----------
+    h : array (n,)
+        Height (the figure's own unit).
+    s : sequence of k floats
+    p : array (k, n)
+        Crash probability of each curve.
+    """
     fig, ax = fig_ax(ax, figsize=(5.5, 3.6))
-    h = np.asarray(r.data["h"])
-    for s, p in zip(np.asarray(r.data["s"]), np.asarray(r.data["p"])):
-        ax.plot(h, p, label=f"s = {s:g}")
+    h = np.asarray(h)
+    for sk, pk in zip(np.asarray(s), np.asarray(p)):
+        ax.plot(h, pk, label=f"s = {sk:g}")
     ax.axvline(20.0, color="0.6", lw=0.8, ls=":")
     ax.set_xlabel("height h")
     ax.set_ylabel(r"$p_{cr}(h)$")
@@ -64,12 +96,12 @@ def fig_5_3(result: Any = None, ax: Any = None):
 
 # -- 5.3-5.7: probabilistic local minimisation ----------------------------------------------------------
 _LEVELS = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
-_STYLE = {"PA": "-", "HCCM": "--", "HCIM": "-."}
-_COLOR = {"PA": "tab:blue", "HCCM": "tab:green", "HCIM": "tab:red"}
+#: Line style and colour of each strategy of 5.7.
+STRATEGY_STYLE = {"PA": ("-", "tab:blue"), "HCCM": ("--", "tab:green"), "HCIM": ("-.", "tab:red")}
 
 
-def _risk_background(ax: Any, data: Any) -> None:
-    X, Y, P = (np.asarray(data[k]) for k in ("X", "Y", "P"))
+def _risk_background(ax: Any, risk: tuple[Any, Any, Any]) -> None:
+    X, Y, P = (np.asarray(a) for a in risk)
     ax.contourf(X, Y, P, levels=[0.0, *_LEVELS, 1.0], cmap="Greys", alpha=0.55)
     if np.ptp(P) > 0:
         ax.contour(X, Y, P, levels=list(_LEVELS), colors="0.35", linewidths=0.4)
@@ -80,89 +112,114 @@ def _risk_background(ax: Any, data: Any) -> None:
     ax.set_ylabel("y [km]")
 
 
-def fig_5_6(result: Any = None, ax: Any = None):
-    """Fig. 5.6: paths for alpha = 0.01, 0.5, 1 over the risk contours at 10 km.  Returns ``(fig, ax)``."""
-    r = _result(result, "fig-5.6")
+_RISK_DOC = """risk : tuple (X, Y, P)
+        Meshgrid [km] and overall risk (eq. 5.2.7) on it, drawn as grey contours."""
+
+
+def fig_5_6(paths: Sequence[Any], alphas: Sequence[float], risk: tuple[Any, Any, Any], ax: Any = None):
+    """Fig. 5.6: paths for several thresholds alpha over the risk contours at 10 km.
+
+    Parameters
+    ----------
+    paths : sequence of arrays (n, 2+)
+        Waypoints of each path [km], from the start (dot) to the goal (star).
+    alphas : sequence of float
+        The threshold of each path.
+    risk : tuple (X, Y, P)
+        Meshgrid [km] and overall risk (eq. 5.2.7) on it, drawn as grey contours.
+    """
     fig, ax = fig_ax(ax, figsize=(6.2, 5.6))
-    _risk_background(ax, r.data)
-    for i, a in enumerate(np.asarray(r.data["alphas"])):
-        w = np.asarray(r.data[f"path_{i}"])
+    _risk_background(ax, risk)
+    for w, a in zip(paths, alphas):
+        w = np.asarray(w)
         ax.plot(w[:, 0], w[:, 1], lw=1.6, label=f"alpha = {a:g}")
-    ax.plot(*np.asarray(r.data["path_0"])[0, :2], "ko", ms=5)
-    ax.plot(*np.asarray(r.data["path_0"])[-1, :2], "k*", ms=9)
+    w0 = np.asarray(paths[0])
+    ax.plot(*w0[0, :2], "ko", ms=5)
+    ax.plot(*w0[-1, :2], "k*", ms=9)
     ax.legend(loc="lower right", fontsize=8)
     return fig, ax
 
 
-def _sweep_plot(r: Any, ax: Any, key: str, label: str, scale: float = 1.0):
+def _sweep_plot(alpha: Any, y: Any, ax: Any, label: str):
     fig, ax = fig_ax(ax, figsize=(5.5, 3.6))
-    a = np.asarray(r.data["alpha"])
-    ax.plot(a, scale * np.asarray(r.data[key]), "o-")
+    ax.plot(np.asarray(alpha), np.asarray(y), "o-")
     ax.set_xlabel(r"risk threshold $\alpha$")
     ax.set_ylabel(label)
     ax.grid(True, lw=0.3)
     return fig, ax
 
 
-def fig_5_7(result: Any = None, ax: Any = None):
-    """Fig. 5.7: distance covered vs threshold.  Returns ``(fig, ax)``."""
-    return _sweep_plot(_result(result, "fig-5.7"), ax, "distance", "distance covered [km]")
+def fig_5_7(alpha: Any, distance: Any, ax: Any = None):
+    """Fig. 5.7: distance covered [km] against the risk threshold alpha."""
+    return _sweep_plot(alpha, distance, ax, "distance covered [km]")
 
 
-def fig_5_8(result: Any = None, ax: Any = None):
-    """Fig. 5.8: average risk vs threshold.  Returns ``(fig, ax)``."""
-    return _sweep_plot(_result(result, "fig-5.8"), ax, "average_risk", "average risk [%]", 100.0)
+def fig_5_8(alpha: Any, average_risk: Any, ax: Any = None):
+    """Fig. 5.8: average risk (a fraction, drawn in %) against the risk threshold alpha."""
+    return _sweep_plot(alpha, 100.0 * np.asarray(average_risk), ax, "average risk [%]")
 
 
-def _order_plot(r: Any, ax: Any):
+def _order_plot(path: Any, start: Any, targets: Any, order: Sequence[int], risk: tuple[Any, Any, Any], ax: Any):
     fig, ax = fig_ax(ax, figsize=(6.0, 5.4))
-    _risk_background(ax, r.data)
-    w = np.asarray(r.data["path"])
+    _risk_background(ax, risk)
+    w = np.asarray(path)
     ax.plot(w[:, 0], w[:, 1], color="tab:blue", lw=1.6)
-    ax.plot(*np.asarray(r.data["start"])[:2], "ko", ms=5)
-    for k, p in enumerate(np.asarray(r.data["targets"])):
+    ax.plot(*np.asarray(start)[:2], "ko", ms=5)
+    for k, p in enumerate(np.asarray(targets)):
         ax.plot(p[0], p[1], "D", color="tab:purple", ms=5)
         ax.annotate(str(k + 1), (p[0], p[1]), xytext=(4, 4), textcoords="offset points", fontsize=9)
-    ax.set_title("order " + " ".join(str(int(k)) for k in np.asarray(r.data["order"])), fontsize=9)
+    ax.set_title("order " + " ".join(str(int(k)) for k in np.asarray(order)), fontsize=9)
     return fig, ax
 
 
-def fig_5_9(result: Any = None, ax: Any = None):
-    """Fig. 5.9: minimum risk path for order 1.  Returns ``(fig, ax)``."""
-    return _order_plot(_result(result, "fig-5.9"), ax)
+_ORDER_DOC = """Minimum-risk path for visit order {o} (Table 5.2).
+
+    Parameters
+    ----------
+    path : array (n, 2+)
+        Waypoints [km].
+    start : array (2+,)
+        Start [km] (dot).
+    targets : array (4, 2+)
+        The four targets [km] in their numbering (diamonds, numbered).
+    order : sequence of int
+        The visit order (the title).
+    {risk}
+
+    Returns
+    -------
+    (fig, ax)
+    """
 
 
-def fig_5_10(result: Any = None, ax: Any = None):
-    """Fig. 5.10: minimum risk path for order 2.  Returns ``(fig, ax)``."""
-    return _order_plot(_result(result, "fig-5.10"), ax)
+def fig_5_9(path: Any, start: Any, targets: Any, order: Sequence[int], risk: tuple[Any, Any, Any], ax: Any = None):
+    return _order_plot(path, start, targets, order, risk, ax)
 
 
-def fig_5_11(result: Any = None, ax: Any = None):
-    """Fig. 5.11: minimum risk path for order 3.  Returns ``(fig, ax)``."""
-    return _order_plot(_result(result, "fig-5.11"), ax)
+def fig_5_10(path: Any, start: Any, targets: Any, order: Sequence[int], risk: tuple[Any, Any, Any], ax: Any = None):
+    return _order_plot(path, start, targets, order, risk, ax)
 
 
-def fig_5_12(result: Any = None, ax: Any = None):
-    """Fig. 5.12: minimum risk path for order 4.  Returns ``(fig, ax)``."""
-    return _order_plot(_result(result, "fig-5.12"), ax)
+def fig_5_11(path: Any, start: Any, targets: Any, order: Sequence[int], risk: tuple[Any, Any, Any], ax: Any = None):
+    return _order_plot(path, start, targets, order, risk, ax)
 
 
-def fig_5_13(result: Any = None, ax: Any = None):
-    """Fig. 5.13: minimum risk path for order 5.  Returns ``(fig, ax)``."""
-    return _order_plot(_result(result, "fig-5.13"), ax)
+def fig_5_12(path: Any, start: Any, targets: Any, order: Sequence[int], risk: tuple[Any, Any, Any], ax: Any = None):
+    return _order_plot(path, start, targets, order, risk, ax)
 
 
-def _three_d_plot(r: Any, ax: Any):
+def fig_5_13(path: Any, start: Any, targets: Any, order: Sequence[int], risk: tuple[Any, Any, Any], ax: Any = None):
+    return _order_plot(path, start, targets, order, risk, ax)
+
+
+def _three_d_plot(path: Any, path_2d: Any, centres: Any, ranges: Any, targets: Any, ax: Any):
     fig, ax = fig_ax(ax, figsize=(7.0, 5.4), projection="3d")
-    w = np.asarray(r.data["path"])
+    w = np.asarray(path)
     ax.plot(w[:, 0], w[:, 1], w[:, 2], color="tab:blue", lw=1.4, label="3D path")
-    f = np.asarray(r.data["path_2d"])
+    f = np.asarray(path_2d)
     ax.plot(f[:, 0], f[:, 1], f[:, 2], color="0.5", lw=0.8, ls="--", label="2D path (10 km)")
-    th = np.asarray(r.data["threats"])
-    ang = np.linspace(0.0, 2.0 * np.pi, 49)
-    for x, y, R in th:
-        ax.plot(x + R * np.cos(ang), y + R * np.sin(ang), 0.0 * ang, color="tab:red", lw=0.5)
-    tg = np.asarray(r.data["targets"])
+    draw_threats(ax, centres, ranges, marker=None, lw=0.5, ls="-")
+    tg = np.asarray(targets)
     ax.scatter(tg[:, 0], tg[:, 1], tg[:, 2], marker="D", color="tab:purple")
     ax.set_xlabel("x [km]")
     ax.set_ylabel("y [km]")
@@ -171,94 +228,101 @@ def _three_d_plot(r: Any, ax: Any):
     return fig, ax
 
 
-def fig_5_14(result: Any = None, ax: Any = None):
-    """Fig. 5.14: 3D path of order 5 without a height cost.  Returns ``(fig, ax)`` (3D axes)."""
-    return _three_d_plot(_result(result, "fig-5.14"), ax)
+_THREE_D_DOC = """Fig. {n}: 3D path of order 5 {what}.  Returns ``(fig, ax)`` (3D axes).
+
+    Parameters
+    ----------
+    path : array (n, 3)
+        Waypoints of the 3D search [km].
+    path_2d : array (m, 3)
+        Waypoints of the 2D search at cruise altitude [km] (dashed).
+    centres : array (k, 2)
+        Radar positions [km]; ``ranges`` (k,) their ranges [km] (circles on the ground).
+    targets : array (4, 3)
+        The targets [km].
+    """
 
 
-def fig_5_15(result: Any = None, ax: Any = None):
-    """Fig. 5.15: 3D path of order 5 with a height cost.  Returns ``(fig, ax)`` (3D axes)."""
-    return _three_d_plot(_result(result, "fig-5.15"), ax)
+def fig_5_14(path: Any, path_2d: Any, centres: Any, ranges: Any, targets: Any, ax: Any = None):
+    return _three_d_plot(path, path_2d, centres, ranges, targets, ax)
 
 
-def fig_5_20(result: Any = None, ax: Any = None):
-    """Fig. 5.20: threat exposure (overall risk) vs time for PA, HCCM, HCIM.  Returns ``(fig, ax)``."""
-    r = _result(result, "fig-5.20")
+def fig_5_15(path: Any, path_2d: Any, centres: Any, ranges: Any, targets: Any, ax: Any = None):
+    return _three_d_plot(path, path_2d, centres, ranges, targets, ax)
+
+
+def fig_5_20(times: Mapping[str, Any], risk: Mapping[str, Any], ax: Any = None):
+    """Fig. 5.20: threat exposure (overall risk, eq. 5.2.7) against time for PA, HCCM and HCIM.
+
+    Parameters
+    ----------
+    times : mapping
+        Strategy name -> times of its waypoints [min].
+    risk : mapping
+        Strategy name -> overall risk at those waypoints.
+    """
     fig, ax = fig_ax(ax, figsize=(6.5, 3.6))
-    for s in ("PA", "HCCM", "HCIM"):
-        ax.plot(np.asarray(r.data[f"t_{s}"]), np.asarray(r.data[f"risk_{s}"]), _STYLE[s], color=_COLOR[s],
-                lw=1.2, label=s)
+    for s, (ls, c) in STRATEGY_STYLE.items():
+        if s in times:
+            ax.plot(np.asarray(times[s]), np.asarray(risk[s]), ls, color=c, lw=1.2, label=s)
     ax.set_xlabel("time [min]")
     ax.set_ylabel("threat exposure level $p^I$")
     ax.legend()
     return fig, ax
 
 
-def _snapshot_plot(r: Any, ax: Any):
-    from matplotlib.patches import Circle
-
+def _snapshot_plot(paths: Mapping[str, Any], centres: Any, ranges: Any, targets: Any, minute: int,
+                   risk: tuple[Any, Any, Any], ax: Any):
     fig, ax = fig_ax(ax, figsize=(5.6, 4.6))
-    _risk_background(ax, r.data)
-    for x, y, R in np.asarray(r.data["threats"]):
-        ax.add_patch(Circle((x, y), R, fill=False, color="tab:red", lw=0.8, ls=":"))
-        ax.plot([x], [y], "^", color="tab:red", ms=4)
-    for s in ("PA", "HCCM", "HCIM"):
-        w = np.asarray(r.data[f"path_{s}"])
-        ax.plot(w[:, 0], w[:, 1], _STYLE[s], color=_COLOR[s], lw=1.3, label=s)
-        ax.plot(w[-1, 0], w[-1, 1], "o", color=_COLOR[s], ms=4)
-    tg = np.asarray(r.data["targets"])
+    _risk_background(ax, risk)
+    draw_threats(ax, centres, ranges, lw=0.8, ls=":")
+    for s, (ls, c) in STRATEGY_STYLE.items():
+        if s not in paths:
+            continue
+        w = np.asarray(paths[s])
+        ax.plot(w[:, 0], w[:, 1], ls, color=c, lw=1.3, label=s)
+        ax.plot(w[-1, 0], w[-1, 1], "o", color=c, ms=4)
+    tg = np.asarray(targets)
     ax.plot(tg[1:, 0], tg[1:, 1], "D", color="tab:purple", ms=5)
     ax.plot(tg[0, 0], tg[0, 1], "ks", ms=5)
-    ax.set_title(f"t = {int(np.asarray(r.data['minute']))} min", fontsize=9)
+    ax.set_title(f"t = {int(minute)} min", fontsize=9)
     ax.legend(loc="lower right", fontsize=7)
     return fig, ax
 
 
-def fig_5_21(result: Any = None, ax: Any = None):
-    """Fig. 5.21: trajectories at 6 min.  Returns ``(fig, ax)``."""
-    return _snapshot_plot(_result(result, "fig-5.21"), ax)
+_SNAPSHOT_DOC = """Fig. {n}: the trajectories of PA, HCCM and HCIM at {m} min.  Returns ``(fig, ax)``.
+
+    Parameters
+    ----------
+    paths : mapping
+        Strategy name -> waypoints flown until then [km] (a dot at the last one).
+    centres : array (k, 2)
+        Threat positions at that time [km]; ``ranges`` (k,) their ranges [km].
+    targets : array (n, 2+)
+        Start (square), targets and goal (diamonds) [km].
+    minute : int
+        The time [min] (the title).
+    {risk}
+    """
 
 
-def fig_5_22(result: Any = None, ax: Any = None):
-    """Fig. 5.22: trajectories at 50 min.  Returns ``(fig, ax)``."""
-    return _snapshot_plot(_result(result, "fig-5.22"), ax)
+def _snapshot_figure(n: int, minute: int):
+    def fig(paths: Mapping[str, Any], centres: Any, ranges: Any, targets: Any, minute: int,
+            risk: tuple[Any, Any, Any], ax: Any = None):
+        return _snapshot_plot(paths, centres, ranges, targets, minute, risk, ax)
+
+    fig.__name__ = fig.__qualname__ = f"fig_5_{n}"
+    fig.__module__ = __name__
+    fig.__doc__ = _SNAPSHOT_DOC.format(n=f"5.{n}", m=minute, risk=_RISK_DOC)
+    return fig
 
 
-def fig_5_23(result: Any = None, ax: Any = None):
-    """Fig. 5.23: trajectories at 60 min.  Returns ``(fig, ax)``."""
-    return _snapshot_plot(_result(result, "fig-5.23"), ax)
+#: Snapshot times [min] of figs. 5.21-5.30.
+_SNAPSHOT_MINUTES = (6, 50, 60, 80, 90, 100, 110, 120, 130, 158)
+(fig_5_21, fig_5_22, fig_5_23, fig_5_24, fig_5_25, fig_5_26, fig_5_27, fig_5_28, fig_5_29,
+ fig_5_30) = (_snapshot_figure(21 + k, m) for k, m in enumerate(_SNAPSHOT_MINUTES))
 
-
-def fig_5_24(result: Any = None, ax: Any = None):
-    """Fig. 5.24: trajectories at 80 min.  Returns ``(fig, ax)``."""
-    return _snapshot_plot(_result(result, "fig-5.24"), ax)
-
-
-def fig_5_25(result: Any = None, ax: Any = None):
-    """Fig. 5.25: trajectories at 90 min.  Returns ``(fig, ax)``."""
-    return _snapshot_plot(_result(result, "fig-5.25"), ax)
-
-
-def fig_5_26(result: Any = None, ax: Any = None):
-    """Fig. 5.26: trajectories at 100 min.  Returns ``(fig, ax)``."""
-    return _snapshot_plot(_result(result, "fig-5.26"), ax)
-
-
-def fig_5_27(result: Any = None, ax: Any = None):
-    """Fig. 5.27: trajectories at 110 min.  Returns ``(fig, ax)``."""
-    return _snapshot_plot(_result(result, "fig-5.27"), ax)
-
-
-def fig_5_28(result: Any = None, ax: Any = None):
-    """Fig. 5.28: trajectories at 120 min.  Returns ``(fig, ax)``."""
-    return _snapshot_plot(_result(result, "fig-5.28"), ax)
-
-
-def fig_5_29(result: Any = None, ax: Any = None):
-    """Fig. 5.29: trajectories at 130 min.  Returns ``(fig, ax)``."""
-    return _snapshot_plot(_result(result, "fig-5.29"), ax)
-
-
-def fig_5_30(result: Any = None, ax: Any = None):
-    """Fig. 5.30: trajectories at 158 min.  Returns ``(fig, ax)``."""
-    return _snapshot_plot(_result(result, "fig-5.30"), ax)
+for _k, _f in enumerate((fig_5_9, fig_5_10, fig_5_11, fig_5_12, fig_5_13)):
+    _f.__doc__ = f"Fig. 5.{9 + _k}: " + _ORDER_DOC.format(o=_k + 1, risk=_RISK_DOC)
+fig_5_14.__doc__ = _THREE_D_DOC.format(n="5.14", what="without a height cost")
+fig_5_15.__doc__ = _THREE_D_DOC.format(n="5.15", what="with a height cost")

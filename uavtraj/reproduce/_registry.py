@@ -58,6 +58,7 @@ __all__ = [
     "get",
     "targets",
     "run",
+    "figure",
     "show",
     "status_rows",
     "catalogue_rows",
@@ -203,12 +204,17 @@ class Result:
         }
 
     def figures(self) -> list[tuple[str, Any]]:
-        """``[(name, matplotlib Figure), ...]`` drawn by the target's figure functions."""
-        out = []
-        for i, fn in enumerate(get(self.target).figures):
-            fig, _ = fn(self)
-            out.append((f"{self.target}-{i + 1}" if len(get(self.target).figures) > 1 else self.target, fig))
-        return out
+        """``[(name, matplotlib Figure), ...]`` drawn by the target's figure adapters.
+
+        ``name`` is the target id, numbered ``ID-1``, ``ID-2``, ... when the target has several.
+        """
+        figs = get(self.target).figures
+        return [(f"{self.target}-{i + 1}" if len(figs) > 1 else self.target, fn(self)[0])
+                for i, (_, fn) in enumerate(figs)]
+
+    def figure(self, name: str, ax: Any = None, **kw: Any):
+        """Draw the target's figure ``name`` (``"fig_4_9"``) from this result; see :func:`figure`."""
+        return figure(self, name, ax, **kw)
 
 
 _jsonable = jsonable
@@ -227,8 +233,13 @@ class Target:
         ``func(profile: str) -> Result``.
     page : str
         Book page (file stem under ``book/``) where the target is shown.
-    figures : tuple of callables
-        ``fn(result) -> (fig, ax)``.
+    figures : tuple of (str, callable)
+        Named figure adapters ``fn(result, ax=None, **kw) -> (fig, ax)``: each turns the
+        target's result into the arguments of a :mod:`uavtraj.plotting` function and draws
+        it; :meth:`Result.figures` draws these.
+    extra_figures : tuple of (str, callable)
+        More adapters (certificates, views beyond the thesis), drawn by name only
+        (:func:`figure`).
     heavy : bool
         Minutes rather than seconds at full fidelity.
     """
@@ -237,8 +248,9 @@ class Target:
     title: str
     func: Callable[[str], Result]
     page: str
-    figures: tuple[Callable[..., Any], ...] = ()
+    figures: tuple[tuple[str, Callable[..., Any]], ...] = ()
     heavy: bool = False
+    extra_figures: tuple[tuple[str, Callable[..., Any]], ...] = ()
 
     @property
     def chapter(self) -> int | None:
@@ -251,17 +263,61 @@ class Target:
 _REGISTRY: dict[str, Target] = {}
 
 
-def register(id: str, title: str, *, page: str, figures: Iterable[Callable[..., Any]] = (),
-             heavy: bool = False) -> Callable[[Callable[[str], Result]], Callable[[str], Result]]:
-    """Decorator registering ``func(profile) -> Result`` as target ``id``."""
+def _named(figures: Any) -> tuple[tuple[str, Callable[..., Any]], ...]:
+    """``(name, adapter)`` pairs of a mapping ``{name: adapter}`` or of adapters named by ``__name__``."""
+    items = figures.items() if hasattr(figures, "items") else ((fn.__name__, fn) for fn in figures)
+    return tuple((str(k), fn) for k, fn in items)
+
+
+def register(id: str, title: str, *, page: str, figures: Any = (), heavy: bool = False,
+             extra_figures: Any = ()) -> Callable[[Callable[[str], Result]], Callable[[str], Result]]:
+    """Decorator registering ``func(profile) -> Result`` as target ``id``.
+
+    ``figures`` and ``extra_figures`` are the target's figure adapters, a mapping
+    ``{name: fn}`` or callables named by their ``__name__``; ``fn(result, ax=None, **kw)``
+    returns ``(fig, ax)``.
+    """
 
     def deco(func: Callable[[str], Result]) -> Callable[[str], Result]:
         if id in _REGISTRY and _REGISTRY[id].func.__qualname__ != func.__qualname__:
             raise ValueError(f"target {id!r} registered twice")
-        _REGISTRY[id] = Target(id=id, title=title, func=func, page=page, figures=tuple(figures), heavy=heavy)
+        _REGISTRY[id] = Target(id=id, title=title, func=func, page=page, figures=_named(figures), heavy=heavy,
+                               extra_figures=_named(extra_figures))
         return func
 
     return deco
+
+
+def figure(result: Result, name: str, ax: Any = None, **kw: Any):
+    """Draw figure ``name`` of the target of ``result`` from that result.
+
+    Parameters
+    ----------
+    result : Result
+        A result of a registered target (computed or read from the cache).
+    name : str
+        The figure's name among the target's figures and extra figures (``"fig_4_9"``,
+        ``"mesh_refinement"``).
+    ax : matplotlib Axes, optional
+        Axes to draw into (a pair of axes for the two-panel figures); default a new figure.
+    **kw
+        Passed to the figure (e.g. ``q1=`` of ``multistart_paths``).
+
+    Returns
+    -------
+    (fig, ax)
+
+    Raises
+    ------
+    TargetError
+        When the target has no figure of that name (the message lists its figures).
+    """
+    tgt = get(result.target)
+    named = dict(tgt.figures + tgt.extra_figures)
+    if name not in named:
+        raise TargetError(f"target {result.target!r} has no figure {name!r}; its figures: "
+                          f"{', '.join(named) or 'none'}")
+    return named[name](result, ax, **kw)
 
 
 @lru_cache(maxsize=1)
@@ -331,7 +387,8 @@ def code_fingerprint() -> str:
     return h.hexdigest()
 
 
-#: Modules whose code cannot change a result: figures are drawn from cached data at display time.
+#: Modules whose code cannot change a result: figures are drawn from cached data at display time
+#: (``uavtraj.plotting`` imports nothing of the registry; the targets import it for their figure adapters).
 _NOT_RESULT_CODE = ("uavtraj.plotting", "uavtraj.cli", "uavtraj.reproduce._catalogue")
 #: Infrastructure hashed with its own code, whose imports are not followed.
 _LEAVES = ("uavtraj.reproduce._registry",)

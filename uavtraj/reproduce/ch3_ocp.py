@@ -18,6 +18,7 @@ else ``differs``.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -83,6 +84,174 @@ PROFILES = {
              "sweep": (25.0, 30.0, 40.0, 60.0, 80.0, 120.0, 160.0, 240.0, 320.0, 480.0, 640.0), "sweep_n": 200,
              "multistart_n": 200, "q1": (1e-5, 1e-4)},
 }
+
+# -- figure adapters: a result's arrays -> the arguments of uavtraj.plotting.ch3 ---------------------------------
+@dataclass(frozen=True)
+class _SingleRadarData:
+    """Figure data of figs. 3.3-3.5: closed-form and shooting paths [km], the cost curve J*(theta_f)."""
+
+    closed: np.ndarray
+    shooting: np.ndarray
+    theta_grid: np.ndarray
+    cost_curve: np.ndarray
+    cost_limit: float
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any]) -> "_SingleRadarData":
+        return cls(np.asarray(data["closed"]), np.asarray(data["shooting"]), np.asarray(data["theta_grid"]),
+                   np.asarray(data["cost_curve"]), float(data["cost_limit"]))
+
+
+def _param(rows: list[dict]) -> str:
+    """The varied parameter of a two-radar result (P, Q or R; the first key of its rows that is one)."""
+    for k in ("P", "Q", "R"):
+        if rows and k in rows[0]:
+            return k
+    return "value"
+
+
+@dataclass(frozen=True)
+class _TwoRadarPaths:
+    """Figure data of the two-radar path figures: per parameter value the path, radars and comparison path [km]."""
+
+    param: str
+    values: np.ndarray
+    paths: tuple[np.ndarray, ...]
+    radars: tuple[np.ndarray, ...]
+    comparisons: tuple[np.ndarray, ...]
+
+    @classmethod
+    def from_result(cls, res: Result) -> "_TwoRadarPaths":
+        d = res.data
+        values = np.asarray(d["values"])
+        k = range(len(values))
+        return cls(_param(res.rows), values, tuple(np.asarray(d[f"path_{i}"]) for i in k),
+                   tuple(np.asarray(d[f"radars_{i}"]) for i in k), tuple(np.asarray(d[f"comp_{i}"]) for i in k))
+
+
+@dataclass(frozen=True)
+class _TwoRadarCosts:
+    """Figure data of the two-radar cost figures, from the rows: ours and, for the tables, the printed costs."""
+
+    param: str
+    x: np.ndarray
+    J_opt: np.ndarray
+    J_comp: np.ndarray
+    J_line: np.ndarray
+    printed: dict[str, np.ndarray] | None
+
+    @classmethod
+    def from_result(cls, res: Result) -> "_TwoRadarCosts":
+        rows = res.rows
+        k = _param(rows)
+        col = (lambda c: np.array([row[c] for row in rows]))
+        opt = "J_dis" if "J_dis" in rows[0] else "J_opt"
+        printed = ({c: col(f"{c}_thesis") for c in ("J_dis", "J_grad", "J_comp", "J_line")}
+                   if "J_dis_thesis" in rows[0] else None)
+        return cls(k, col(k), col(opt), col("J_comp"), col("J_line"), printed)
+
+
+@dataclass(frozen=True)
+class _MeshData:
+    """The certificate at P = 10 of table-3.2: mesh refinement and the forward integration of the heading law."""
+
+    n: np.ndarray
+    J: np.ndarray
+    J_bvp: np.ndarray
+    path_difference: np.ndarray
+    law_residual: np.ndarray
+    forward: dict[int, np.ndarray]
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any]) -> "_MeshData":
+        n = np.asarray(data["mesh_n"])
+        fwd = {int(m): np.asarray(data[f"forward_{int(m)}"]) for m in n if f"forward_{int(m)}" in data}
+        return cls(n, np.asarray(data["mesh_J"]), np.asarray(data["J_bvp"]), np.asarray(data["bvp_path_difference"]),
+                   np.asarray(data["law_residual"]), fwd)
+
+
+@dataclass(frozen=True)
+class _DetourData:
+    """The detour sweeps and multi-start runs of table-3.3 (Q = 10, and the between class at Q = 6.5)."""
+
+    sweeps: dict[str, tuple[Any, Any, Any, Any]]
+    between_q65: tuple[np.ndarray, np.ndarray, np.ndarray]
+    multistart: tuple[dict[str, Any], ...]
+    multistart_paths: dict[tuple[float, str], np.ndarray]
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any]) -> "_DetourData":
+        sweeps = {lab: (np.asarray(data[f"sweep_{lab}_L"]), np.asarray(data[f"sweep_{lab}_J"]),
+                        np.asarray(data[f"sweep_{lab}_active"], dtype=bool), list(data[f"sweep_{lab}_class"]))
+                  for lab in ("between", "around-right", "crossed") if f"sweep_{lab}_L" in data}
+        q65 = (np.asarray(data["sweep_L"]), np.asarray(data["sweep_q65_J"]),
+               np.asarray(data["sweep_q65_active"], dtype=bool))
+        runs = tuple(data["multistart"])
+        paths = {(float(r["q1"]), r["class"]): np.asarray(data[f"ms_{r['q1']:g}_{r['class']}"]) for r in runs}
+        return cls(sweeps, q65, runs, paths)
+
+
+def _single_figure(fn: Any) -> Any:
+    def draw(res: Result, ax: Any = None):
+        v = _SingleRadarData.from_data(res.data)
+        return fn(v.closed, v.shooting, ax=ax)
+
+    return draw
+
+
+def _single_radar_cost(res: Result, ax: Any = None):
+    v = _SingleRadarData.from_data(res.data)
+    return plots.single_radar_cost(v.theta_grid, v.cost_curve, v.cost_limit, ax=ax)
+
+
+def _paths_figure(fn: Any) -> Any:
+    def draw(res: Result, ax: Any = None):
+        v = _TwoRadarPaths.from_result(res)
+        return fn(v.values, v.paths, v.radars, v.comparisons, param=v.param, ax=ax)
+
+    return draw
+
+
+def _costs_figure(fn: Any) -> Any:
+    def draw(res: Result, ax: Any = None):
+        v = _TwoRadarCosts.from_result(res)
+        return fn(v.x, v.J_opt, v.J_comp, v.J_line, printed=v.printed, param=v.param, ax=ax)
+
+    return draw
+
+
+def _mesh_refinement(res: Result, ax: Any = None):
+    v = _MeshData.from_data(res.data)
+    return plots.mesh_refinement(v.n, v.J, float(v.J_bvp[-1]), v.path_difference, v.law_residual, ax=ax)
+
+
+def _forward_deviation(res: Result, ax: Any = None):
+    return plots.forward_deviation(_MeshData.from_data(res.data).forward, ax=ax)
+
+
+def _detour(res: Result, ax: Any = None):
+    v = _DetourData.from_data(res.data)
+    return plots.detour(v.sweeps, v.between_q65, ax=ax)
+
+
+def _multistart_paths(res: Result, ax: Any = None, *, q1: float = 0.0):
+    v = _DetourData.from_data(res.data)
+    runs = [r for r in v.multistart if r["q1"] == q1]
+    return plots.multistart_paths([r["class"] for r in runs], [v.multistart_paths[(float(q1), r["class"])] for r in runs],
+                                  [r["J_dis"] for r in runs], [r["length"] for r in runs],
+                                  [r["minimiser"] for r in runs], q1=q1, ax=ax)
+
+
+def _figures(*names: str) -> dict[str, Any]:
+    """Adapters of the named figures of uavtraj.plotting.ch3 (path figures, cost figures or single radar)."""
+    out = {}
+    for name in names:
+        fn = getattr(plots, name)
+        n = int(name.split("_")[-1])
+        out[name] = (_single_figure(fn) if n <= 5 else _paths_figure(fn) if n in (10, 11, 14, 15, 18, 19)
+                     else _costs_figure(fn))
+    return out
+
 
 _LENGTH_CAP = 16.0  #: safeguard length bound, in units of |AB|
 
@@ -321,7 +490,8 @@ def _certificate_data(profile: str) -> dict[str, Any]:
 
 
 @register("table-3.2", "Two equal radars, scenario 1: downrange separation P varied (table 3.2)", page="ocp",
-          figures=[plots.fig_3_10, plots.fig_3_12])
+          figures=_figures("fig_3_10", "fig_3_12"),
+          extra_figures={"mesh_refinement": _mesh_refinement, "forward_deviation": _forward_deviation})
 def table_3_2(profile: str) -> Result:
     res = _table("table-3.2", "Two equal radars, scenario 1: downrange separation P varied (table 3.2)", 1, profile)
     cert = _certificate_data(profile)
@@ -338,7 +508,8 @@ def table_3_2(profile: str) -> Result:
 
 
 @register("table-3.3", "Two equal radars, scenario 2: crossrange separation Q varied (table 3.3)", page="ocp",
-          figures=[plots.fig_3_14, plots.fig_3_16])
+          figures=_figures("fig_3_14", "fig_3_16"),
+          extra_figures={"detour": _detour, "multistart_paths": _multistart_paths})
 def table_3_3(profile: str) -> Result:
     res = _table("table-3.3", "Two equal radars, scenario 2: crossrange separation Q varied (table 3.3)", 2, profile)
     for r in res.rows:
@@ -398,7 +569,7 @@ def _detour_data(profile: str) -> dict[str, Any]:
 
 
 @register("table-3.4", "Two equal radars, scenario 3: end-point separation R varied (table 3.4)", page="ocp",
-          figures=[plots.fig_3_18, plots.fig_3_20])
+          figures=_figures("fig_3_18", "fig_3_20"))
 def table_3_4(profile: str) -> Result:
     return _table("table-3.4", "Two equal radars, scenario 3: end-point separation R varied (table 3.4)", 3, profile)
 
@@ -504,7 +675,7 @@ def _costs_note_3_20(res: Result, profile: str) -> Result:
 def _figure_target(fid: str, title: str, source: str, what: str) -> None:
     """Register figure ``fid``: drawn from a table (``source`` = table id), from its own unequal-power
     computation (``source`` = scenario number) or from another figure's result (``source`` = figure id)."""
-    fig_fn = getattr(plots, "fig_" + fid[4:].replace(".", "_"))
+    name = "fig_" + fid[4:].replace(".", "_")
 
     def target(profile: str) -> Result:
         if source.startswith("table-"):
@@ -522,7 +693,7 @@ def _figure_target(fid: str, title: str, source: str, what: str) -> None:
         return res
 
     target.__qualname__ = target.__name__ = "fig_" + fid[4:].replace(".", "_")
-    register(fid, title, page="ocp", figures=[fig_fn])(target)
+    register(fid, title, page="ocp", figures=_figures(name))(target)
 
 
 for _fid, _title, _source, _what in (
@@ -577,7 +748,8 @@ def _single(target: str, title: str, r0: float, rf: float, theta_f: float, profi
     return Result(target, title, [row], notes=notes, status=status, cause=cause, data=data)
 
 
-@register("fig-3.3", "Optimal trajectory past one radar (fig. 3.3)", page="ocp", figures=[plots.fig_3_3])
+@register("fig-3.3", "Optimal trajectory past one radar (fig. 3.3)", page="ocp", figures=_figures("fig_3_3"),
+          extra_figures={"single_radar_cost": _single_radar_cost})
 def fig_3_3(profile: str) -> Result:
     return _single("fig-3.3", "Optimal trajectory past one radar (fig. 3.3)", 1.0, 1.5, math.radians(40.0), profile,
                    ["The figure's geometry is not printed; R0 = 1, Rf = 1.5, theta_f = 40 deg chosen here. "
@@ -586,13 +758,14 @@ def fig_3_3(profile: str) -> Result:
 
 
 @register("fig-3.4", "Optimal trajectory for R0 = Rf = 1, theta_f = 45 deg (fig. 3.4)", page="ocp",
-          figures=[plots.fig_3_4])
+          figures=_figures("fig_3_4"), extra_figures={"single_radar_cost": _single_radar_cost})
 def fig_3_4(profile: str) -> Result:
     return _single("fig-3.4", "Optimal trajectory for R0 = Rf = 1, theta_f = 45 deg (fig. 3.4)", 1.0, 1.0,
                    math.radians(45.0), profile, ["Theorem 2 (3.6.84) agrees with 3.6.77 to theorem2_error."])
 
 
-@register("fig-3.5", "Optimal trajectory for theta_f = 0 (fig. 3.5)", page="ocp", figures=[plots.fig_3_5])
+@register("fig-3.5", "Optimal trajectory for theta_f = 0 (fig. 3.5)", page="ocp", figures=_figures("fig_3_5"),
+          extra_figures={"single_radar_cost": _single_radar_cost})
 def fig_3_5(profile: str) -> Result:
     return _single("fig-3.5", "Optimal trajectory for theta_f = 0 (fig. 3.5)", 1.0, 2.0, 0.0, profile,
                    ["theta_f = 0, Rf > R0 (printed condition): the radial segment, J = (1/R0^3 - 1/Rf^3)/3; the "

@@ -29,6 +29,7 @@ strategies), ``differs`` when a claim fails.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
 
@@ -79,6 +80,120 @@ _COMMON_NOTE = ("Risk model: the library default (fig. 5.2's softness scaled to 
                 "lateral search angle 60 deg, lateral step 5.7 deg, path step 1 km, tolerance 2 km.")
 
 
+# -- figure adapters: a result's arrays -> the arguments of uavtraj.plotting.ch5 ------------------------------
+def _grid(data: dict[str, Any]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The risk grid ``(X, Y, P)`` of a result (see :func:`_risk_grid`)."""
+    return np.asarray(data["X"]), np.asarray(data["Y"]), np.asarray(data["P"])
+
+
+@dataclass(frozen=True)
+class _ThresholdPaths:
+    """Figure data of fig. 5.6: one path per threshold over the risk grid."""
+
+    alphas: np.ndarray
+    paths: tuple[np.ndarray, ...]
+    risk: tuple[np.ndarray, np.ndarray, np.ndarray]
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any]) -> "_ThresholdPaths":
+        a = np.asarray(data["alphas"])
+        return cls(a, tuple(np.asarray(data[f"path_{i}"]) for i in range(len(a))), _grid(data))
+
+
+@dataclass(frozen=True)
+class _OrderPath:
+    """Figure data of one visit order (figs. 5.9-5.13): path, start, targets, order and risk grid."""
+
+    path: np.ndarray
+    start: np.ndarray
+    targets: np.ndarray
+    order: np.ndarray
+    risk: tuple[np.ndarray, np.ndarray, np.ndarray]
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any]) -> "_OrderPath":
+        return cls(np.asarray(data["path"]), np.asarray(data["start"]), np.asarray(data["targets"]),
+                   np.asarray(data["order"]), _grid(data))
+
+
+@dataclass(frozen=True)
+class _ThreeD:
+    """Figure data of figs. 5.14, 5.15: the 3D and 2D paths, the threats (centres, ranges) and targets."""
+
+    path: np.ndarray
+    path_2d: np.ndarray
+    centres: np.ndarray
+    ranges: np.ndarray
+    targets: np.ndarray
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any]) -> "_ThreeD":
+        th = np.asarray(data["threats"]).reshape(-1, 3)
+        return cls(np.asarray(data["path"]), np.asarray(data["path_2d"]), th[:, :2], th[:, 2],
+                   np.asarray(data["targets"]))
+
+
+@dataclass(frozen=True)
+class _Snapshot:
+    """Figure data of figs. 5.21-5.30: each strategy's path until the minute, threats, targets, risk grid."""
+
+    paths: dict[str, np.ndarray]
+    centres: np.ndarray
+    ranges: np.ndarray
+    targets: np.ndarray
+    minute: int
+    risk: tuple[np.ndarray, np.ndarray, np.ndarray]
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any]) -> "_Snapshot":
+        th = np.asarray(data["threats"]).reshape(-1, 3)
+        return cls({s: np.asarray(data[f"path_{s}"]) for s in STRATEGY_NAMES}, th[:, :2], th[:, 2],
+                   np.asarray(data["targets"]), int(np.asarray(data["minute"])), _grid(data))
+
+
+def _fig_5_6(res: Result, ax: Any = None):
+    v = _ThresholdPaths.from_data(res.data)
+    return plots.fig_5_6(v.paths, v.alphas, v.risk, ax=ax)
+
+
+def _fig_5_7(res: Result, ax: Any = None):
+    return plots.fig_5_7(np.asarray(res.data["alpha"]), np.asarray(res.data["distance"]), ax=ax)
+
+
+def _fig_5_8(res: Result, ax: Any = None):
+    return plots.fig_5_8(np.asarray(res.data["alpha"]), np.asarray(res.data["average_risk"]), ax=ax)
+
+
+def _order_adapter(fn: Any) -> Any:
+    def draw(res: Result, ax: Any = None):
+        v = _OrderPath.from_data(res.data)
+        return fn(v.path, v.start, v.targets, v.order, v.risk, ax=ax)
+
+    return draw
+
+
+def _three_d_adapter(fn: Any) -> Any:
+    def draw(res: Result, ax: Any = None):
+        v = _ThreeD.from_data(res.data)
+        return fn(v.path, v.path_2d, v.centres, v.ranges, v.targets, ax=ax)
+
+    return draw
+
+
+def _fig_5_20(res: Result, ax: Any = None):
+    d = res.data
+    return plots.fig_5_20({s: np.asarray(d[f"t_{s}"]) for s in STRATEGY_NAMES},
+                          {s: np.asarray(d[f"risk_{s}"]) for s in STRATEGY_NAMES}, ax=ax)
+
+
+def _snapshot_adapter(fn: Any) -> Any:
+    def draw(res: Result, ax: Any = None):
+        v = _Snapshot.from_data(res.data)
+        return fn(v.paths, v.centres, v.ranges, v.targets, v.minute, v.risk, ax=ax)
+
+    return draw
+
+
 def _risk_grid(scenario: Scenario, altitude: float, n: int, *, t: float = 0.0,
                model: RiskModel = DEFAULT_MODEL) -> dict[str, np.ndarray]:
     a = scenario.area
@@ -118,7 +233,7 @@ def _trends(runs: dict[float, PlanResult]) -> tuple[bool, bool, bool, float]:
 
 
 @register("fig-5.6", "Paths for thresholds alpha = 0.01, 0.5, 1 (Table 5.1 threats, 2D at 10 km)",
-          page="probabilistic", figures=[plots.fig_5_6])
+          page="probabilistic", figures={"fig_5_6": _fig_5_6})
 def fig_5_6(profile: str) -> Result:
     runs = _sweep()
     *_, straight_ok, straight = _trends(runs)
@@ -183,12 +298,14 @@ def _sweep_result(target: str, title: str, figure: str) -> Result:
     return Result(target, title, rows, notes=notes, status=status, cause=cause, data=data)
 
 
-@register("fig-5.7", "Distance covered vs threshold alpha", page="probabilistic", figures=[plots.fig_5_7])
+@register("fig-5.7", "Distance covered vs threshold alpha", page="probabilistic",
+          figures={"fig_5_7": _fig_5_7})
 def fig_5_7(profile: str) -> Result:
     return _sweep_result("fig-5.7", "Distance covered vs threshold alpha", "distance-vs-alpha")
 
 
-@register("fig-5.8", "Average risk vs threshold alpha", page="probabilistic", figures=[plots.fig_5_8])
+@register("fig-5.8", "Average risk vs threshold alpha", page="probabilistic",
+          figures={"fig_5_8": _fig_5_8})
 def fig_5_8(profile: str) -> Result:
     return _sweep_result("fig-5.8", "Average risk vs threshold alpha", "average-risk-vs-alpha")
 
@@ -380,7 +497,7 @@ def _register_orders() -> None:
 
         target.__qualname__ = target.__name__ = f"fig_5_{n}"
         register(f"fig-5.{n}", f"Minimum risk path for order {order}", page="probabilistic",
-                 figures=[getattr(plots, f"fig_5_{n}")])(target)
+                 figures={f"fig_5_{n}": _order_adapter(getattr(plots, f"fig_5_{n}"))})(target)
 
 
 _register_orders()
@@ -492,12 +609,14 @@ def _three_d_result(target: str, title: str, height_cost: bool, profile: str) ->
     return Result(target, title, rows, notes=notes, status=status, cause=cause, data=data)
 
 
-@register("fig-5.14", "Order 5 in 3D without a height cost", page="probabilistic", figures=[plots.fig_5_14])
+@register("fig-5.14", "Order 5 in 3D without a height cost", page="probabilistic",
+          figures={"fig_5_14": _three_d_adapter(plots.fig_5_14)})
 def fig_5_14(profile: str) -> Result:
     return _three_d_result("fig-5.14", "Order 5 in 3D without a height cost", False, profile)
 
 
-@register("fig-5.15", "Order 5 in 3D with a height cost", page="probabilistic", figures=[plots.fig_5_15])
+@register("fig-5.15", "Order 5 in 3D with a height cost", page="probabilistic",
+          figures={"fig_5_15": _three_d_adapter(plots.fig_5_15)})
 def fig_5_15(profile: str) -> Result:
     return _three_d_result("fig-5.15", "Order 5 in 3D with a height cost", True, profile)
 
@@ -529,7 +648,7 @@ def _divergence(a: PlanResult, b: PlanResult, tol: float = 0.05) -> float | None
 
 
 @register("fig-5.20", "Threat exposure along the trajectory of PA, HCCM and HCIM", page="probabilistic",
-          figures=[plots.fig_5_20])
+          figures={"fig_5_20": _fig_5_20})
 def fig_5_20(profile: str) -> Result:
     runs = _strategies()
     rows = []
@@ -622,14 +741,14 @@ def _snapshot(minute: int, profile: str) -> Result:
 def _register_snapshots() -> None:
     for k, minute in enumerate(SNAPSHOT_MINUTES_5_7):
         n = 21 + k
-        fig = getattr(plots, f"fig_5_{n}")
+        fig = {f"fig_5_{n}": _snapshot_adapter(getattr(plots, f"fig_5_{n}"))}
 
         def target(profile: str, _m: int = minute) -> Result:
             return _snapshot(_m, profile)
 
         target.__qualname__ = target.__name__ = f"fig_5_{n}"
         register(f"fig-5.{n}", f"PA, HCCM and HCIM trajectories at {minute} min", page="probabilistic",
-                 figures=[fig])(target)
+                 figures=fig)(target)
 
 
 _register_snapshots()

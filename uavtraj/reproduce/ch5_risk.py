@@ -7,6 +7,9 @@ the figures redraw the curves.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import Any
+
 import numpy as np
 
 from ..plotting import ch5 as plots
@@ -14,11 +17,41 @@ from ..risk import RiskModel, crash_probability, hit_probability, soft_step
 from ..scenario import Threat
 from ._registry import Result, register
 
+# -- figure adapters: a result's arrays -> the arguments of uavtraj.plotting.ch5 ------------------------------
+@dataclass(frozen=True)
+class _Curves:
+    """Figure data of figs. 5.1 and 5.3: one curve per softness ``s`` over the abscissa ``x``."""
+
+    x: np.ndarray
+    s: np.ndarray
+    y: np.ndarray
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any], x: str, y: str) -> "_Curves":
+        return cls(np.asarray(data[x]), np.asarray(data["s"]), np.asarray(data[y]))
+
+
+def _fig_5_1(res: Result, ax: Any = None):
+    c = _Curves.from_data(res.data, "x", "y")
+    return plots.fig_5_1(c.x, c.s, c.y, ax=ax)
+
+
+def _fig_5_2(res: Result, ax: Any = None):
+    d = res.data
+    return plots.fig_5_2(np.asarray(d["ground"]), np.asarray(d["height"]), np.asarray(d["P"]), ax=ax)
+
+
+def _fig_5_3(res: Result, ax: Any = None):
+    c = _Curves.from_data(res.data, "h", "p")
+    return plots.fig_5_3(c.x, c.s, c.y, ax=ax)
+
+
 #: Parameters printed with fig. 5.2 (long-range SAM).
 FIG_5_2 = {"range": 65.0, "sk1": 12.0, "sk2": 2.4, "sk3": 0.1}
 
 
-@register("fig-5.1", "softStep(x, 5, s) for s = 0.5, 1, 2 (eq. 5.2.3)", page="risk", figures=[plots.fig_5_1])
+@register("fig-5.1", "softStep(x, 5, s) for s = 0.5, 1, 2 (eq. 5.2.3)", page="risk",
+          figures={"fig_5_1": _fig_5_1})
 def fig_5_1(profile: str) -> Result:
     x = np.linspace(0.0, 10.0, 201 if profile == "quick" else 1001)
     rows = []
@@ -36,7 +69,8 @@ def fig_5_1(profile: str) -> Result:
                   data={"x": x, "y": np.array(curves), "s": np.array([0.5, 1.0, 2.0])})
 
 
-@register("fig-5.2", "Hit probability of a long-range SAM, R = 65 km (eq. 5.2.2)", page="risk", figures=[plots.fig_5_2])
+@register("fig-5.2", "Hit probability of a long-range SAM, R = 65 km (eq. 5.2.2)", page="risk",
+          figures={"fig_5_2": _fig_5_2})
 def fig_5_2(profile: str) -> Result:
     n = 121 if profile == "quick" else 401
     model = RiskModel(sk1=FIG_5_2["sk1"], sk2=FIG_5_2["sk2"], sk3=FIG_5_2["sk3"], reference_range=65.0)
@@ -60,7 +94,8 @@ def fig_5_2(profile: str) -> Result:
                   data={"ground": ground, "height": h, "P": P})
 
 
-@register("fig-5.3", "Crash probability, h_tree = 20 and s = 1, 2, 3 (eq. 5.2.5)", page="risk", figures=[plots.fig_5_3])
+@register("fig-5.3", "Crash probability, h_tree = 20 and s = 1, 2, 3 (eq. 5.2.5)", page="risk",
+          figures={"fig_5_3": _fig_5_3})
 def fig_5_3(profile: str) -> Result:
     hgrid = np.linspace(0.0, 40.0, 201 if profile == "quick" else 801)
     rows, curves = [], []
