@@ -9,6 +9,7 @@ diagram (cell areas, equidistance).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -38,6 +39,112 @@ VORONOI_CASES = {30: (250.0, 61), 50: (200.0, 64), 100: (200.0, 66)}
 
 _RANDOM_NOTE = ("The thesis prints no threat coordinates; {n} threats are drawn uniformly (seed {seed}) in the "
                 "{a:g} x {a:g} area it states, so the picture differs while the construction is the same.")
+
+
+# -- figure adapters: a result's arrays -> the arguments of uavtraj.plotting.ch6 ------------------------------
+@dataclass(frozen=True)
+class _Unbounded:
+    """Figure data of figs. 6.1, 6.4, 6.6 (and the triangles of fig. 6.2): an unbounded diagram [km]."""
+
+    sites: np.ndarray
+    vertices: np.ndarray
+    finite: np.ndarray
+    rays: np.ndarray
+    area: np.ndarray
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any]) -> "_Unbounded":
+        return cls(*(np.asarray(data[k]) for k in ("sites", "vertices", "finite", "rays", "area")))
+
+
+@dataclass(frozen=True)
+class _Bounded:
+    """Figure data of a bounded diagram (:func:`_bounded_data`): sites, nodes, edges, border flags, area [km]."""
+
+    sites: np.ndarray
+    xy: np.ndarray
+    edges: np.ndarray
+    border: np.ndarray
+    area: np.ndarray
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any]) -> "_Bounded":
+        return cls(np.asarray(data["sites"]), np.asarray(data["xy"]), np.asarray(data["edges"]),
+                   np.asarray(data["border_edge"], dtype=bool), np.asarray(data["area"]))
+
+
+def _unbounded_adapter(fn: Any) -> Any:
+    def draw(res: Result, ax: Any = None):
+        v = _Unbounded.from_data(res.data)
+        return fn(v.sites, v.vertices, v.finite, v.rays, v.area, ax=ax)
+
+    return draw
+
+
+def _bounded_adapter(fn: Any) -> Any:
+    def draw(res: Result, ax: Any = None):
+        v = _Bounded.from_data(res.data)
+        return fn(v.sites, v.xy, v.edges, v.border, v.area, ax=ax)
+
+    return draw
+
+
+def _fig_6_2(res: Result, ax: Any = None):
+    d = res.data
+    return plots.fig_6_2(np.asarray(d["sites"]), np.asarray(d["delaunay"]), np.asarray(d["area"]), ax=ax)
+
+
+def _fig_6_8(res: Result, ax: Any = None):
+    d = res.data
+    return plots.fig_6_8(np.asarray(d["a"]), np.asarray(d["b"]), np.asarray(d["threat"]), ax=ax)
+
+
+def _fig_6_9(res: Result, ax: Any = None):
+    d = res.data
+    g = _Bounded.from_data(d)
+    return plots.fig_6_9(np.asarray(d["graph_waypoints"]), np.asarray(d["tuned"]), sites=g.sites,
+                         ranges=np.asarray(d["ranges"]), xy=g.xy, edges=g.edges, border=g.border, area=g.area, ax=ax)
+
+
+def _fig_6_9_3d(res: Result, ax: Any = None):
+    return plots.fig_6_9_3d(np.asarray(res.data["path3d"]), ax=ax)
+
+
+@dataclass(frozen=True)
+class _Lclr:
+    """Figure data of lclr-demo: the Pareto front, the constrained solutions (the rows) and the drawn paths."""
+
+    front_length: np.ndarray
+    front_risk: np.ndarray
+    bounds: np.ndarray
+    row_bounds: np.ndarray
+    risks: np.ndarray
+    picks: tuple[int, ...]
+    paths: tuple[np.ndarray, ...]
+    sites: np.ndarray
+    ranges: np.ndarray
+    fictitious: np.ndarray
+    area: np.ndarray
+
+    @classmethod
+    def from_result(cls, res: Result) -> "_Lclr":
+        d = res.data
+        picks = tuple(int(i) for i in np.asarray(d["picks"]).tolist())
+        return cls(np.asarray(d["front_length"]), np.asarray(d["front_risk"]), np.asarray(d["bounds"]),
+                   np.array([row["length_bound_km"] for row in res.rows]), np.array([row["risk"] for row in res.rows]),
+                   picks, tuple(np.asarray(d[f"path_{i}"]) for i in picks),
+                   np.asarray(d["sites"]), np.asarray(d["ranges"]), np.asarray(d["fictitious"]), np.asarray(d["area"]))
+
+
+def _lclr_pareto(res: Result, ax: Any = None):
+    v = _Lclr.from_result(res)
+    return plots.lclr_pareto(v.front_length, v.front_risk, v.row_bounds, v.risks, ax=ax)
+
+
+def _lclr_paths(res: Result, ax: Any = None):
+    v = _Lclr.from_result(res)
+    return plots.lclr_paths(v.paths, [float(v.bounds[i]) for i in v.picks], sites=v.sites, ranges=v.ranges,
+                            fictitious=v.fictitious, area=v.area, ax=ax)
 
 
 def _sites(n: int) -> tuple[np.ndarray, Area, int]:
@@ -119,10 +226,12 @@ def _diagram_target(tid: str, n: int, complete: bool, title: str):
 
 
 for _tid, (_n, _complete, _title, _fig) in VORONOI_FIGURES.items():
-    register(_tid, _title, page="graph", figures=[_fig])(_diagram_target(_tid, _n, _complete, _title))
+    register(_tid, _title, page="graph",
+             figures={_fig.__name__: (_bounded_adapter if _complete else _unbounded_adapter)(_fig)})(
+        _diagram_target(_tid, _n, _complete, _title))
 
 
-@register("fig-6.2", "Delaunay triangulation for 30 threats", page="graph", figures=[plots.fig_6_2])
+@register("fig-6.2", "Delaunay triangulation for 30 threats", page="graph", figures={"fig_6_2": _fig_6_2})
 def fig_6_2(profile: str) -> Result:
     from scipy.spatial import ConvexHull
 
@@ -152,7 +261,7 @@ def fig_6_2(profile: str) -> Result:
 
 
 @register("eq-6.3.1", "Threat cost of an edge: the three-point rule (eq. 6.3.1) against the exact integral",
-          page="graph", figures=[plots.fig_6_8])
+          page="graph", figures={"fig_6_8": _fig_6_8})
 def eq_6_3_1(profile: str) -> Result:
     sc, v, ta = _scenario_23()
     G = extended_graph(bounded_voronoi(ta.positions[:, :2], sc.area), v.start, v.goal)
@@ -193,7 +302,7 @@ def eq_6_3_1(profile: str) -> Result:
 
 
 @register("fig-6.9", "A selected Voronoi path and the tuned path after local optimisation", page="graph",
-          figures=[plots.fig_6_9, plots.fig_6_9_3d])
+          figures={"fig_6_9": _fig_6_9, "fig_6_9_3d": _fig_6_9_3d})
 def fig_6_9(profile: str) -> Result:
     sc, v, ta = _scenario_23()
     plan = voronoi_plan(sc, rule="exact", k=0.5, scale="auto", refine=True)
@@ -257,7 +366,7 @@ def fig_6_9(profile: str) -> Result:
 
 
 @register("lclr-demo", "Length-constrained least-risk paths with fictitious threats (6.5.2)", page="graph",
-          figures=[plots.lclr_pareto, plots.lclr_paths])
+          figures={"lclr_pareto": _lclr_pareto, "lclr_paths": _lclr_paths})
 def lclr_demo(profile: str) -> Result:
     sc, v, ta = _scenario_23()
     n_f, seed = 200, 2026
