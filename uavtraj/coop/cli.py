@@ -56,13 +56,13 @@ def _run(args: argparse.Namespace) -> int:
     else:
         _print(res)
     if out is not None:
-        from ..plotting import ch7
+        from ..reproduce.ch7_coop import mission_figure
 
         d = res.to_data()
-        for name, fn in (("mission", ch7.mission_map), ("target-maps", ch7.map_snapshots),
-                         ("threat-maps", ch7.threat_snapshots), ("separation", ch7.separation_plot),
-                         ("compute-time", ch7.compute_time_plot), ("tasks", ch7.task_timeline)):
-            fig, _ = fn(d)
+        for name, fn in (("mission", "mission_map"), ("target-maps", "map_snapshots"),
+                         ("threat-maps", "threat_snapshots"), ("separation", "separation_plot"),
+                         ("compute-time", "compute_time_plot"), ("tasks", "task_timeline")):
+            fig, _ = mission_figure(fn, d)
             atomic_savefig(fig, out / f"{name}.png", dpi=110)
         if not args.json:
             print(f"wrote the figures to {out}/")

@@ -1,17 +1,24 @@
 """Figures of chapter 7: the cooperative mission (trajectories, map snapshots, metrics) and the loiter circles.
 
-Every mission figure takes ``result``: a registry :class:`~uavtraj.reproduce.Result` of
-``ch7-mission`` (its ``data``), a :class:`~uavtraj.coop.simulation.MissionResult`, or the
-dict of :meth:`MissionResult.to_data`.
+Every mission figure takes the arrays of a simulated mission (those of
+:class:`~uavtraj.coop.simulation.MissionResult`); the registry targets of
+:mod:`uavtraj.reproduce.ch7_coop` adapt their results to these arguments.  ``area`` is
+``(xmin, xmax, ymin, ymax)`` [km].
+
+>>> import numpy as np
+>>> t = np.array([0.0, 10.0, 20.0])
+>>> fig, ax = separation_plot(t, np.array([3.0, 2.5]), 1.0)
+>>> ax.lines[0].get_xydata().tolist(), ax.lines[1].get_ydata()[0]
+([[0.0, 3.0], [10.0, 2.5]], 1.0)
 """
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Sequence
 
 import numpy as np
 
-from ._common import fig_ax
+from ._common import draw_threats, fig_ax
 
 __all__ = ["mission_map", "map_snapshots", "threat_snapshots", "separation_plot", "compute_time_plot",
            "task_timeline", "loiter_circles", "STATUS_COLOURS"]
@@ -19,18 +26,6 @@ __all__ = ["mission_map", "map_snapshots", "threat_snapshots", "separation_plot"
 STATUS_COLOURS = {"ignore": "0.45", "search": "tab:olive", "confirm": "tab:orange", "attack": "tab:red",
                   "loss assessment": "tab:purple"}
 _UAV_COLOURS = ("tab:blue", "tab:green", "tab:cyan", "tab:brown", "tab:pink", "tab:gray", "tab:olive", "navy")
-
-
-def _data(result: Any) -> dict:
-    if result is None:
-        from ..reproduce import run
-
-        result = run("ch7-mission")
-    if hasattr(result, "to_data"):
-        return result.to_data()
-    if hasattr(result, "data"):
-        return result.data
-    return result
 
 
 def _frame(ax: Any, area: Any) -> None:
@@ -43,56 +38,82 @@ def _frame(ax: Any, area: Any) -> None:
     ax.set_ylabel("y [km]")
 
 
-def _threats(ax: Any, d: dict, t: float | None = None) -> None:
-    from matplotlib.patches import Circle
-
-    for (x, y), r, t0 in zip(np.asarray(d["threat_xy"]), np.asarray(d["threat_range"]), np.asarray(d["threat_from"])):
-        popup = t0 > 0
-        if t is not None and popup and t < t0:
-            continue
-        ax.add_patch(Circle((x, y), r, fill=False, color="tab:red", lw=1.0, ls="--" if popup else "-"))
-        ax.plot([x], [y], "^", color="tab:red", ms=4)
-        if popup:
-            ax.annotate(f"pop-up {t0:.0f} s", (x, y), fontsize=6, xytext=(3, -8), textcoords="offset points",
-                        color="tab:red")
-
-
-def _targets(ax: Any, d: dict, statuses: Any = None) -> None:
-    xy = np.asarray(d["target_xy"])
-    st = d["target_status"] if statuses is None else statuses
-    for k, (p, s) in enumerate(zip(xy, st)):
-        present = bool(np.asarray(d["target_present"])[k])
-        ax.plot(*p, "s" if present else "D", mfc="none" if not present else STATUS_COLOURS.get(s, "k"),
+def _targets(ax: Any, xy: Any, names: Sequence[str], status: Sequence[str], present: Any) -> None:
+    present = np.asarray(present, dtype=bool)
+    for k, (p, s) in enumerate(zip(np.asarray(xy), status)):
+        ax.plot(*p, "s" if present[k] else "D", mfc="none" if not present[k] else STATUS_COLOURS.get(s, "k"),
                 mec=STATUS_COLOURS.get(s, "k"), ms=7, mew=1.5)
-        ax.annotate(d["target_names"][k], p, fontsize=7, xytext=(4, 4), textcoords="offset points")
+        ax.annotate(names[k], p, fontsize=7, xytext=(4, 4), textcoords="offset points")
 
 
-def mission_map(result: Any = None, ax: Any = None):
+def mission_map(positions: Any, names: Sequence[str], classes: Sequence[str], *, area: Any,
+                threats: tuple[Any, Any, Any], targets: tuple[Any, Any, Any, Any], ax: Any = None):
     """Trajectories of the team over the threats (solid: known, dashed: pop-ups) and the
-    target locations (filled square: a real target, open diamond: none; colour: final status)."""
-    d = _data(result)
+    target locations (filled square: a real target, open diamond: none; colour: final status).
+
+    Parameters
+    ----------
+    positions : array (T, N, 2)
+        Positions of the N UAVs [km] over time (NaN where a UAV is not airborne).
+    names, classes : sequence of N str
+        Name and class of each UAV (the legend).
+    area : (xmin, xmax, ymin, ymax)
+        The mission area [km].
+    threats : tuple ``(xy, ranges, active_from)``
+        Threat positions (k, 2) [km], ranges (k,) [km] and the time each appears (k,) [s]
+        (``> 0``: a pop-up).
+    targets : tuple ``(xy, names, status, present)``
+        Target locations (m, 2) [km], their names, final statuses (colours of
+        :data:`STATUS_COLOURS`) and whether a real target is there.
+
+    Returns
+    -------
+    (fig, ax)
+    """
     fig, ax = fig_ax(ax, figsize=(6.4, 6.0))
-    _frame(ax, d["area"])
-    _threats(ax, d)
-    P = np.asarray(d["dense_positions"])
-    for i, (n, c) in enumerate(zip(d["names"], d["classes"])):
+    _frame(ax, area)
+    xy, rng, since = threats
+    draw_threats(ax, xy, rng, t=None, active_from=since, ls="-")
+    P = np.asarray(positions)
+    for i, (n, c) in enumerate(zip(names, classes)):
         col = _UAV_COLOURS[i % len(_UAV_COLOURS)]
         ax.plot(P[:, i, 0], P[:, i, 1], "-", color=col, lw=1.1, label=f"{n} ({c})")
         ok = np.flatnonzero(np.all(np.isfinite(P[:, i]), axis=1))
         if ok.size:
             ax.plot(*P[ok[0], i], "o", color=col, ms=5)
-    _targets(ax, d)
+    _targets(ax, *targets)
     ax.legend(fontsize=7, loc="lower right")
     ax.set_title("cooperative mission: trajectories")
     return fig, ax
 
 
-def map_snapshots(result: Any = None, ax: Any = None, *, which: str = "target"):
+def map_snapshots(times: Any, maps: Any, positions: Any, *, area: Any, which: str = "target", target_xy: Any = None,
+                  threats: Sequence[Sequence[tuple[Any, float]]] | None = None, ax: Any = None):
     """Target map (``which="target"``, target locations as squares) or threat map (declared
-    threats as circles) at each snapshot time, with the UAVs then (triangles)."""
-    d = _data(result)
-    key = "snap_target" if which == "target" else "snap_threat"
-    K = len(d["snap_t"])
+    threats as circles) at each snapshot time, with the UAVs then (triangles).
+
+    Parameters
+    ----------
+    times : array (K,)
+        Snapshot times [s].
+    maps : array (K, ny, nx)
+        The target (or threat) probability map at each snapshot.
+    positions : array (K, N, 2)
+        The UAVs' positions at each snapshot [km].
+    area : (xmin, xmax, ymin, ymax)
+        The mission area [km] (the maps' extent).
+    which : {"target", "threat"}
+    target_xy : array (m, 2), optional
+        Target locations [km] (drawn on the target maps).
+    threats : sequence of K sequences of (position, range), optional
+        The threats declared at each snapshot [km] (drawn on the threat maps).
+    ax : sequence of K axes, optional
+
+    Returns
+    -------
+    (fig, axes)
+    """
+    K = len(times)
     if ax is None:
         from matplotlib.figure import Figure
 
@@ -101,25 +122,24 @@ def map_snapshots(result: Any = None, ax: Any = None, *, which: str = "target"):
     else:
         axes = list(np.atleast_1d(ax))
         fig = axes[0].figure
-    a = np.asarray(d["area"])
+    a = np.asarray(area, dtype=float)
     mesh = None
     for k, axk in enumerate(axes[:K]):
-        M = np.asarray(d[key][k])
+        M = np.asarray(maps[k])
         mesh = axk.imshow(M, origin="lower", extent=(a[0], a[1], a[2], a[3]), vmin=0.0, vmax=1.0,
                           cmap="viridis" if which == "target" else "magma", interpolation="nearest")
-        from matplotlib.patches import Circle
-
         if which == "target":
-            xy = np.asarray(d["target_xy"])
-            axk.plot(xy[:, 0], xy[:, 1], "s", mfc="none", mec="w", ms=7, mew=0.8)
-        else:
-            for p, r in d["snap_threats"][k]:
-                axk.add_patch(Circle((float(p[0]), float(p[1])), float(r), fill=False, color="w", lw=0.8))
-        pos = np.asarray(d["snap_pos"][k])
+            if target_xy is not None:
+                xy = np.asarray(target_xy)
+                axk.plot(xy[:, 0], xy[:, 1], "s", mfc="none", mec="w", ms=7, mew=0.8)
+        elif threats is not None and len(threats[k]):
+            xy = np.array([[float(p[0]), float(p[1])] for p, _ in threats[k]])
+            draw_threats(axk, xy, [float(r) for _, r in threats[k]], marker=None, color="w", lw=0.8, ls="-")
+        pos = np.asarray(positions[k])
         axk.plot(pos[:, 0], pos[:, 1], "w^", ms=5, mec="k")
         axk.set_xlim(a[0], a[1])
         axk.set_ylim(a[2], a[3])
-        axk.set_title(f"t = {float(d['snap_t'][k]):.0f} s", fontsize=9)
+        axk.set_title(f"t = {float(times[k]):.0f} s", fontsize=9)
         axk.set_xticks([])
         axk.set_yticks([])
     if mesh is not None:
@@ -127,35 +147,57 @@ def map_snapshots(result: Any = None, ax: Any = None, *, which: str = "target"):
     return fig, axes
 
 
-def threat_snapshots(result: Any = None, ax: Any = None):
-    """Threat map at each snapshot time (pop-ups appear as they are sensed)."""
-    return map_snapshots(result, ax, which="threat")
+def threat_snapshots(times: Any, maps: Any, positions: Any, threats: Sequence[Sequence[tuple[Any, float]]], *,
+                     area: Any, ax: Any = None):
+    """Threat map at each snapshot time (pop-ups appear as they are sensed); see :func:`map_snapshots`."""
+    return map_snapshots(times, maps, positions, area=area, which="threat", threats=threats, ax=ax)
 
 
-def separation_plot(result: Any = None, ax: Any = None):
-    """Smallest distance between two airborne UAVs in each step, against the safety distance."""
-    d = _data(result)
+def separation_plot(times: Any, separation: Any, safety_distance: float, ax: Any = None):
+    """Smallest distance between two airborne UAVs in each step, against the safety distance.
+
+    Parameters
+    ----------
+    times : array (T+1,)
+        Step times [s] (the last one ends the mission).
+    separation : array (T,)
+        Smallest separation [km] in each step (NaN: fewer than two airborne).
+    safety_distance : float
+        The safety distance d_safe [km].
+    """
     fig, ax = fig_ax(ax, figsize=(6.4, 3.2))
-    t = np.asarray(d["times"])[:-1]
-    s = np.asarray(d["separation"], dtype=float)
+    t = np.asarray(times)[:-1]
+    s = np.asarray(separation, dtype=float)
     ok = np.isfinite(s)
     ax.semilogy(t[ok], s[ok], "-", color="tab:blue", lw=1.0, label="min separation")
-    ax.axhline(float(d["safety_distance"]), color="tab:red", ls="--", label="safety distance $d_{safe}$")
+    ax.axhline(float(safety_distance), color="tab:red", ls="--", label="safety distance $d_{safe}$")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("distance [km]")
     ax.legend(fontsize=8)
     return fig, ax
 
 
-def compute_time_plot(result: Any = None, ax: Any = None):
-    """Wall-clock time per simulation step and per trajectory MILP; rescue-plan uses marked."""
-    d = _data(result)
+def compute_time_plot(times: Any, step_time: Any, milp_time: Any, rescue: Any, names: Sequence[str], ax: Any = None):
+    """Wall-clock time per simulation step and per trajectory MILP; rescue-plan uses marked.
+
+    Parameters
+    ----------
+    times : array (T+1,)
+        Step times [s].
+    step_time : array (T,)
+        Wall-clock time of each whole step [s].
+    milp_time : array (T, N)
+        Wall-clock time of each UAV's MILP in each step [s] (NaN: none solved).
+    rescue : array (T, N) of bool
+        Whether the UAV flew its rescue plan in that step.
+    names : sequence of N str
+    """
     fig, ax = fig_ax(ax, figsize=(6.4, 3.2))
-    t = np.asarray(d["times"])[:-1]
-    ax.semilogy(t, np.asarray(d["step_time"]), "-", color="0.4", lw=0.8, label="whole step")
-    M = np.asarray(d["milp_time"], dtype=float)
-    R = np.asarray(d["rescue"], dtype=bool)
-    for i, n in enumerate(d["names"]):
+    t = np.asarray(times)[:-1]
+    ax.semilogy(t, np.asarray(step_time), "-", color="0.4", lw=0.8, label="whole step")
+    M = np.asarray(milp_time, dtype=float)
+    R = np.asarray(rescue, dtype=bool)
+    for i, n in enumerate(names):
         col = _UAV_COLOURS[i % len(_UAV_COLOURS)]
         ax.semilogy(t, M[:, i], ".", color=col, ms=2, label=f"MILP {n}")
         r = np.flatnonzero(R[:, i])
@@ -168,22 +210,31 @@ def compute_time_plot(result: Any = None, ax: Any = None):
     return fig, ax
 
 
-def task_timeline(result: Any = None, ax: Any = None):
-    """Status of every target location over time (the task-status map of 7.7)."""
-    d = _data(result)
-    fig, ax = fig_ax(ax, figsize=(6.4, 0.5 + 0.35 * len(d["target_names"])))
-    t_end = float(np.asarray(d["times"])[-1])
-    for k, hist in enumerate(d["target_history"]):
+def task_timeline(histories: Sequence[Sequence[tuple[float, str]]], names: Sequence[str], t_end: float,
+                  ax: Any = None):
+    """Status of every target location over time (the task-status map of 7.7).
+
+    Parameters
+    ----------
+    histories : sequence of sequences of (time, status)
+        Per target location, each status change: the time [s] and the new status.
+    names : sequence of str
+        The target locations' names.
+    t_end : float
+        End of the mission [s].
+    """
+    fig, ax = fig_ax(ax, figsize=(6.4, 0.5 + 0.35 * len(names)))
+    for k, hist in enumerate(histories):
         h = [(float(a), str(b)) for a, b in hist]
         for j, (a, s) in enumerate(h):
-            b = h[j + 1][0] if j + 1 < len(h) else t_end
+            b = h[j + 1][0] if j + 1 < len(h) else float(t_end)
             ax.barh(k, max(b - a, 1e-9), left=a, color=STATUS_COLOURS.get(s, "k"), height=0.6)
-    ax.set_yticks(range(len(d["target_names"])), d["target_names"])
+    ax.set_yticks(range(len(names)), list(names))
     ax.set_xlabel("t [s]")
     from matplotlib.patches import Patch
 
     ax.legend(handles=[Patch(color=c, label=s) for s, c in STATUS_COLOURS.items()], fontsize=7, ncol=5,
-              loc="upper center", bbox_to_anchor=(0.5, -0.35 if len(d["target_names"]) < 5 else -0.2))
+              loc="upper center", bbox_to_anchor=(0.5, -0.35 if len(names) < 5 else -0.2))
     ax.invert_yaxis()
     return fig, ax
 

@@ -1,95 +1,101 @@
-"""Figures of the five-planner comparison (thesis 6.6, figs. 6.11-6.22)."""
+"""Figures of the five-planner comparison (thesis 6.6, figs. 6.11-6.22).
+
+Every figure takes the scenario, paths [km] and per-scenario measurements it draws; the
+registry targets of :mod:`uavtraj.reproduce.ch6_study` adapt their results to these
+arguments.  Methods are named ``M1`` ... ``M5`` (and the extra runs of :data:`LABELS`).
+
+>>> import numpy as np
+>>> fig, ax = fig_6_19({"M1": np.array([0.2, 0.9])}, {"M1": np.array([1, 0])})
+>>> ax.lines[0].get_xydata().tolist(), len(ax.lines)
+([[1.0, 0.2], [2.0, 0.9]], 2)
+"""
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from ._common import draw_mission, draw_threats, fig_ax
+from ._common import fig_ax
 
-__all__ = ["table_6_2", *[f"fig_6_{i}" for i in range(11, 23)]]
+__all__ = ["table_6_2", *[f"fig_6_{i}" for i in range(11, 23)], "COLOURS", "LABELS"]
 
 COLOURS = {"M1": "tab:blue", "M2": "tab:orange", "M3": "tab:green", "M4": "tab:red", "M5": "tab:purple",
            "M5-0.1": "tab:pink", "M3-PA": "tab:olive", "line": "0.5"}
 LABELS = {"M1": "M1 tuned Voronoi", "M2": "M2 visibility", "M3": "M3 probabilistic", "M4": "M4 MILP",
           "M5": "M5 bouncing", "M5-0.1": "M5 bouncing (0.1)", "M3-PA": "M3 with point-mass limits",
           "line": "straight line"}
-THESIS = ("M1", "M2", "M3", "M4", "M5")
 
 
-def _result(result: Any, target: str):
-    if result is None:
-        from ..reproduce import run
+def _scenario(scenario: Any, method: str | None, path: Any, number: int | None, ax: Any):
+    from .maps import risk_map
 
-        result = run(target)
-    return result
-
-
-def _methods(data: dict[str, Any]) -> list[str]:
-    have = set(np.asarray(data["methods"]).tolist())
-    return [m for m in THESIS if m in have]
-
-
-def _scenario(result: Any, target: str, method: str | None, ax: Any = None):
-    from ..plotting.maps import risk_map
-    from ..scenario import random_scenario
-
-    r = _result(result, target)
-    rep = int(np.asarray(r.data["representative"]))
-    sc = random_scenario("comparison", rep)
     fig, ax = fig_ax(ax, figsize=(6.2, 5.2))
-    risk_map(sc, ax=ax, resolution=140)
-    if method is not None and f"path_{method}" in r.data:
-        P = np.asarray(r.data[f"path_{method}"])
+    risk_map(scenario, ax=ax, resolution=140)
+    if method is not None and path is not None:
+        P = np.asarray(path)
         ax.plot(P[:, 0], P[:, 1], "-", color="tab:cyan", lw=1.6, label=LABELS[method])
         ax.legend(loc="upper left", fontsize=8)
-    ax.set_title(f"scenario {rep}" + (f": {LABELS[method]}" if method else ""))
+    head = f"scenario {number}" if number is not None else scenario.name
+    ax.set_title(head + (f": {LABELS[method]}" if method else ""))
     return fig, ax
 
 
-def fig_6_11(result: Any = None, ax: Any = None):
-    """Fig. 6.11: the representative scenario (risk map, threats, start and goal)."""
-    return _scenario(result, "fig-6.11", None, ax)
+def fig_6_11(scenario: Any, *, number: int | None = None, ax: Any = None):
+    """Fig. 6.11: the representative scenario (risk map, threats, start and goal).
+
+    Parameters
+    ----------
+    scenario : Scenario
+    number : int, optional
+        The scenario's number in the study (the title; default the scenario's name).
+
+    Returns
+    -------
+    (fig, ax)
+    """
+    return _scenario(scenario, None, None, number, ax)
 
 
-def fig_6_12(result: Any = None, ax: Any = None):
-    """Fig. 6.12: the MILP (M4) trajectory on the representative scenario."""
-    return _scenario(result, "fig-6.12", "M4", ax)
+_PATH_DOC = """Fig. {n}: the {what} trajectory on the representative scenario.
+
+    Parameters
+    ----------
+    scenario : Scenario
+    path : array (n, 2+) or None
+        The flown path [km] (None: the method was not run; the map alone).
+    number : int, optional
+        The scenario's number in the study (the title).
+
+    Returns
+    -------
+    (fig, ax)
+    """
 
 
-def fig_6_13(result: Any = None, ax: Any = None):
-    """Fig. 6.13: the visibility (M2) trajectory on the representative scenario."""
-    return _scenario(result, "fig-6.13", "M2", ax)
+def _path_figure(n: int, method: str, what: str):
+    def fig(scenario: Any, path: Any, *, number: int | None = None, ax: Any = None):
+        return _scenario(scenario, method, path, number, ax)
+
+    fig.__name__ = fig.__qualname__ = f"fig_6_{n}"
+    fig.__module__ = __name__
+    fig.__doc__ = _PATH_DOC.format(n=f"6.{n}", what=what)
+    return fig
 
 
-def fig_6_14(result: Any = None, ax: Any = None):
-    """Fig. 6.14: the probabilistic (M3) trajectory on the representative scenario."""
-    return _scenario(result, "fig-6.14", "M3", ax)
+fig_6_12 = _path_figure(12, "M4", "MILP (M4)")
+fig_6_13 = _path_figure(13, "M2", "visibility (M2)")
+fig_6_14 = _path_figure(14, "M3", "probabilistic (M3)")
+fig_6_15 = _path_figure(15, "M1", "tuned Voronoi (M1)")
+fig_6_16 = _path_figure(16, "M5", "bouncing (M5, threshold 0.08)")
+fig_6_17 = _path_figure(17, "M5-0.1", "bouncing, threshold relaxed to 0.1,")
 
 
-def fig_6_15(result: Any = None, ax: Any = None):
-    """Fig. 6.15: the tuned Voronoi (M1) trajectory on the representative scenario."""
-    return _scenario(result, "fig-6.15", "M1", ax)
-
-
-def fig_6_16(result: Any = None, ax: Any = None):
-    """Fig. 6.16: the bouncing (M5, threshold 0.08) trajectory on the representative scenario."""
-    return _scenario(result, "fig-6.16", "M5", ax)
-
-
-def fig_6_17(result: Any = None, ax: Any = None):
-    """Fig. 6.17: the bouncing trajectory with the threshold relaxed to 0.1."""
-    return _scenario(result, "fig-6.17", "M5-0.1", ax)
-
-
-def _per_scenario(result: Any, target: str, q: str, ylabel: str, log: bool = False, ax: Any = None):
-    r = _result(result, target)
-    d = r.data
+def _per_scenario(values: Mapping[str, Any], success: Mapping[str, Any], ylabel: str, log: bool, ax: Any):
     fig, ax = fig_ax(ax, figsize=(7.0, 3.8))
-    for m in _methods(d):
-        y = np.asarray(d[f"{q}_{m}"], dtype=float)
-        ok = np.asarray(d[f"success_{m}"]) > 0
+    for m, y in values.items():
+        y = np.asarray(y, dtype=float)
+        ok = np.asarray(success[m]) > 0
         x = np.arange(1, len(y) + 1)
         ax.plot(x, y, ".-", color=COLOURS[m], lw=0.6, ms=3, label=LABELS[m])
         if np.any(~ok):
@@ -102,40 +108,61 @@ def _per_scenario(result: Any, target: str, q: str, ylabel: str, log: bool = Fal
     return fig, ax
 
 
-def fig_6_18(result: Any = None, ax: Any = None):
-    """Fig. 6.18: maximum time to compute a waypoint, per scenario and method (log scale)."""
-    return _per_scenario(result, "fig-6.18", "peak_waypoint_time", "peak waypoint time [s]", True, ax)
+_PER_SCENARIO_DOC = """Fig. {n}: {what}, per scenario and method{log}.
+
+    Parameters
+    ----------
+    values : mapping
+        Method -> the quantity on each scenario (NaN where not measured), in the order drawn.
+    success : mapping
+        Method -> whether it reached the goal on each scenario (failures are crossed).
+
+    Returns
+    -------
+    (fig, ax)
+    """
 
 
-def fig_6_19(result: Any = None, ax: Any = None):
-    """Fig. 6.19: peak risk along the flown path, per scenario and method."""
-    return _per_scenario(result, "fig-6.19", "peak_risk", "peak risk", False, ax)
+def _per_scenario_figure(n: int, what: str, ylabel: str, log: bool):
+    def fig(values: Mapping[str, Any], success: Mapping[str, Any], ax: Any = None):
+        return _per_scenario(values, success, ylabel, log, ax)
+
+    fig.__name__ = fig.__qualname__ = f"fig_6_{n}"
+    fig.__module__ = __name__
+    fig.__doc__ = _PER_SCENARIO_DOC.format(n=f"6.{n}", what=what, log=" (log scale)" if log else "")
+    return fig
 
 
-def fig_6_20(result: Any = None, ax: Any = None):
-    """Fig. 6.20: time-averaged risk along the flown path, per scenario and method."""
-    return _per_scenario(result, "fig-6.20", "average_risk", "average risk", False, ax)
+fig_6_18 = _per_scenario_figure(18, "maximum time to compute a waypoint [s]", "peak waypoint time [s]", True)
+fig_6_19 = _per_scenario_figure(19, "peak risk along the flown path", "peak risk", False)
+fig_6_20 = _per_scenario_figure(20, "time-averaged risk along the flown path", "average risk", False)
+fig_6_21 = _per_scenario_figure(21, "total computation time [s]", "total computation time [s]", True)
+fig_6_22 = _per_scenario_figure(22, "flight time [s]", "flight time [s]", False)
 
 
-def fig_6_21(result: Any = None, ax: Any = None):
-    """Fig. 6.21: total computation time, per scenario and method (log scale)."""
-    return _per_scenario(result, "fig-6.21", "total_compute_time", "total computation time [s]", True, ax)
+def table_6_2(methods: Sequence[str], success: Sequence[int], success_thesis: Sequence[int | None], scenarios: int,
+              ax: Any = None):
+    """Table 6.2 as bars: successes per method, ours beside the thesis'.
 
+    Parameters
+    ----------
+    methods : sequence of str
+    success : sequence of int
+        Our number of successes of each method.
+    success_thesis : sequence of int or None
+        The printed number (None: not printed; drawn as 0).
+    scenarios : int
+        Number of scenarios of the study (the y label).
 
-def fig_6_22(result: Any = None, ax: Any = None):
-    """Fig. 6.22: flight time, per scenario and method."""
-    return _per_scenario(result, "fig-6.22", "flight_time", "flight time [s]", False, ax)
-
-
-def table_6_2(result: Any = None, ax: Any = None):
-    """Table 6.2 as bars: successes per method, ours beside the thesis'."""
-    r = _result(result, "table-6.2")
+    Returns
+    -------
+    (fig, ax)
+    """
     fig, ax = fig_ax(ax, figsize=(5.5, 3.2))
-    rows = [row for row in r.rows if row["method"] in THESIS]
-    x = np.arange(len(rows))
-    ax.bar(x - 0.2, [row["success"] for row in rows], 0.4, label="ours", color="tab:blue")
-    ax.bar(x + 0.2, [row.get("success_thesis") or 0 for row in rows], 0.4, label="thesis", color="0.7")
-    ax.set_xticks(x, [row["method"] for row in rows])
-    ax.set_ylabel(f"successes out of {rows[0]['scenarios'] if rows else 0}")
+    x = np.arange(len(methods))
+    ax.bar(x - 0.2, list(success), 0.4, label="ours", color="tab:blue")
+    ax.bar(x + 0.2, [s or 0 for s in success_thesis], 0.4, label="thesis", color="0.7")
+    ax.set_xticks(x, list(methods))
+    ax.set_ylabel(f"successes out of {scenarios}")
     ax.legend(fontsize=8)
     return fig, ax

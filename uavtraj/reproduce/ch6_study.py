@@ -10,6 +10,7 @@ only its own records.
 from __future__ import annotations
 
 import os
+from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
 
@@ -28,6 +29,51 @@ NAMES = {"M1": "tuned Voronoi", "M2": "visibility line", "M3": "probabilistic lo
 QUANTITIES = ("success", "peak_waypoint_time", "total_compute_time", "peak_risk", "average_risk", "length",
               "flight_time")
 REPRESENTATIVE = 23  # the thesis' representative scenario (fig. 6.11)
+
+
+# -- figure adapters: a result's arrays -> the arguments of uavtraj.plotting.study ----------------------------
+@dataclass(frozen=True)
+class _StudyData:
+    """Figure data of the study targets: the thesis' methods present, per-scenario measurements, the
+    representative scenario's number and each method's path on it [km]."""
+
+    methods: tuple[str, ...]
+    quantities: dict[str, dict[str, np.ndarray]]
+    representative: int
+    paths: dict[str, np.ndarray]
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any]) -> "_StudyData":
+        have = set(np.asarray(data["methods"]).tolist())
+        methods = tuple(m for m in THESIS_METHODS if m in have)
+        qs = {q: {m: np.asarray(data[f"{q}_{m}"], dtype=float) for m in methods} for q in QUANTITIES}
+        paths = {m: np.asarray(data[f"path_{m}"]) for m in (*THESIS_METHODS, *EXTRA_METHODS) if f"path_{m}" in data}
+        return cls(methods, qs, int(np.asarray(data["representative"])), paths)
+
+
+def _scenario_adapter(fn: Any, method: str | None) -> Any:
+    def draw(res: Result, ax: Any = None):
+        v = _StudyData.from_data(res.data)
+        sc = random_scenario("comparison", v.representative)
+        if method is None:
+            return fn(sc, number=v.representative, ax=ax)
+        return fn(sc, v.paths.get(method), number=v.representative, ax=ax)
+
+    return draw
+
+
+def _per_scenario_adapter(fn: Any, q: str) -> Any:
+    def draw(res: Result, ax: Any = None):
+        v = _StudyData.from_data(res.data)
+        return fn(v.quantities[q], v.quantities["success"], ax=ax)
+
+    return draw
+
+
+def _table_6_2(res: Result, ax: Any = None):
+    rows = [row for row in res.rows if row["method"] in THESIS_METHODS]
+    return plots.table_6_2([row["method"] for row in rows], [row["success"] for row in rows],
+                           [row.get("success_thesis") for row in rows], rows[0]["scenarios"] if rows else 0, ax=ax)
 
 
 def n_scenarios(profile: str) -> int:
@@ -87,7 +133,7 @@ SUCCESS_TOL = 3
 
 
 @register("table-6.2", "Success rate of the five methods", page="study", heavy=True,
-          figures=[plots.table_6_2])
+          figures={"table_6_2": _table_6_2})
 def table_6_2(profile: str) -> Result:
     data = _arrays(profile)
     n = int(data["n"])
@@ -221,9 +267,10 @@ def table_6_1(profile: str) -> Result:
 
 # -- figures 6.11-6.17: the representative scenario ---------------------------------------------
 def _scenario_fig(target: str, method: str | None, title: str):
-    fig_fn = getattr(plots, "fig_" + target[4:].replace(".", "_"))
+    name = "fig_" + target[4:].replace(".", "_")
 
-    @register(target, title, page="study", heavy=True, figures=[fig_fn])
+    @register(target, title, page="study", heavy=True,
+              figures={name: _scenario_adapter(getattr(plots, name), method)})
     def f(profile: str) -> Result:
         data = _arrays(profile)
         rep = int(data["representative"])
@@ -302,7 +349,9 @@ def _evidence(target: str, data: dict[str, Any], present: list[str]) -> str:
 def _hundred_fig(target: str):
     q, title, claim, test = CLAIMS[target]
 
-    @register(target, title, page="study", heavy=True, figures=[getattr(plots, "fig_" + target[4:].replace(".", "_"))])
+    name = "fig_" + target[4:].replace(".", "_")
+
+    @register(target, title, page="study", heavy=True, figures={name: _per_scenario_adapter(getattr(plots, name), q)})
     def f(profile: str) -> Result:
         data = _arrays(profile)
         present = [m for m in THESIS_METHODS if m in set(data["methods"].tolist())]

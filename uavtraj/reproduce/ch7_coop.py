@@ -8,6 +8,7 @@ simulation, so there is nothing to compare with.  These targets run the seeded m
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -97,8 +98,91 @@ def _mission(target: str, title: str, profile: str, *, events: bool) -> Result:
     return Result(target, title, rows, notes=notes, data=data)
 
 
-_FIGURES = [plots.mission_map, plots.map_snapshots, plots.threat_snapshots, plots.separation_plot,
-            plots.compute_time_plot, plots.task_timeline]
+# -- figure adapters: a mission's arrays (MissionResult.to_data) -> the arguments of uavtraj.plotting.ch7 ---------
+@dataclass(frozen=True)
+class _MissionData:
+    """Figure data of a mission, read from :meth:`MissionResult.to_data` (the ``data`` of the targets)."""
+
+    names: list[str]
+    classes: list[str]
+    area: np.ndarray
+    times: np.ndarray
+    dense_positions: np.ndarray
+    separation: np.ndarray
+    safety_distance: float
+    step_time: np.ndarray
+    milp_time: np.ndarray
+    rescue: np.ndarray
+    snap_t: np.ndarray
+    snap_target: np.ndarray
+    snap_threat: np.ndarray
+    snap_pos: np.ndarray
+    snap_threats: list[Any]
+    threats: tuple[np.ndarray, np.ndarray, np.ndarray]
+    targets: tuple[np.ndarray, list[str], list[str], np.ndarray]
+    target_history: list[Any]
+
+    @classmethod
+    def from_data(cls, d: dict[str, Any]) -> "_MissionData":
+        arr = np.asarray
+        return cls(list(d["names"]), list(d["classes"]), arr(d["area"], dtype=float), arr(d["times"]),
+                   arr(d["dense_positions"]), arr(d["separation"], dtype=float), float(d["safety_distance"]),
+                   arr(d["step_time"]), arr(d["milp_time"], dtype=float), arr(d["rescue"], dtype=bool),
+                   arr(d["snap_t"]), arr(d["snap_target"]), arr(d["snap_threat"]), arr(d["snap_pos"]),
+                   list(d["snap_threats"]),
+                   (arr(d["threat_xy"]), arr(d["threat_range"]), arr(d["threat_from"])),
+                   (arr(d["target_xy"]), list(d["target_names"]), list(d["target_status"]),
+                    arr(d["target_present"], dtype=bool)),
+                   list(d["target_history"]))
+
+
+def _draw(name: str, m: _MissionData, ax: Any) -> Any:
+    if name == "mission_map":
+        return plots.mission_map(m.dense_positions, m.names, m.classes, area=m.area, threats=m.threats,
+                                 targets=m.targets, ax=ax)
+    if name == "map_snapshots":
+        return plots.map_snapshots(m.snap_t, m.snap_target, m.snap_pos, area=m.area, target_xy=m.targets[0], ax=ax)
+    if name == "threat_snapshots":
+        return plots.threat_snapshots(m.snap_t, m.snap_threat, m.snap_pos, m.snap_threats, area=m.area, ax=ax)
+    if name == "separation_plot":
+        return plots.separation_plot(m.times, m.separation, m.safety_distance, ax=ax)
+    if name == "compute_time_plot":
+        return plots.compute_time_plot(m.times, m.step_time, m.milp_time, m.rescue, m.names, ax=ax)
+    return plots.task_timeline(m.target_history, m.targets[1], float(m.times[-1]), ax=ax)
+
+
+#: The mission figures, in the order of the targets' figures.
+MISSION_FIGURES = ("mission_map", "map_snapshots", "threat_snapshots", "separation_plot", "compute_time_plot",
+                   "task_timeline")
+
+
+def mission_figure(name: str, data: dict[str, Any], ax: Any = None):
+    """Draw mission figure ``name`` (one of :data:`MISSION_FIGURES`) from a mission's data.
+
+    Parameters
+    ----------
+    name : str
+    data : dict
+        :meth:`MissionResult.to_data` of a simulated mission (the ``data`` of ``ch7-mission``).
+    ax : matplotlib Axes, optional
+
+    Returns
+    -------
+    (fig, ax)
+    """
+    if name not in MISSION_FIGURES:
+        raise ValueError(f"no mission figure {name!r}; the figures: {', '.join(MISSION_FIGURES)}")
+    return _draw(name, _MissionData.from_data(data), ax)
+
+
+def _adapter(name: str) -> Any:
+    def draw(res: Result, ax: Any = None):
+        return mission_figure(name, res.data, ax)
+
+    return draw
+
+
+_FIGURES = {name: _adapter(name) for name in MISSION_FIGURES}
 
 
 @register("ch7-mission", "Cooperative mission of two recognition and two attack UAVs, simulated to the end",
