@@ -1,11 +1,15 @@
-"""Figure functions: ``f(result=None, ax=None) -> (fig, ax)``; no ``plt.show()``, no rcParams.
+"""Figure functions of data: ``f(..., ax=None) -> (fig, ax)``; no ``plt.show()``, no rcParams.
 
-Thesis figures live in one module per chapter (``uavtraj.plotting.ch5.fig_5_1``); the
-scenario maps in :mod:`uavtraj.plotting.maps`.
+Thesis figures live in one module per chapter (``uavtraj.plotting.ch4.fig_4_9``) and take
+the library's results as arrays, paths [km] and scenarios, in the style of
+``nyquist_plot(data, ax=None)``; they never compute a registry target.  A target of
+:mod:`uavtraj.reproduce` turns its result into these arguments (``result.figure("fig_4_9")``).
+The scenario maps are in :mod:`uavtraj.plotting.maps`, the shared drawers in ``_common``.
 """
 
-from . import ch3, ch4, ch5
-from ._common import draw_mission, draw_threats, fig_ax
+from . import ch3, ch4, ch5, ch6, ch7, maps, study
+from ._common import draw_boxes, draw_mission, draw_threats, fig_ax, placeholder
 from .maps import exposure_map, grid, risk_map
 
-__all__ = ["ch3", "ch4", "ch5", "draw_mission", "draw_threats", "exposure_map", "fig_ax", "grid", "risk_map"]
+__all__ = ["ch3", "ch4", "ch5", "ch6", "ch7", "maps", "study", "draw_boxes", "draw_mission", "draw_threats",
+           "exposure_map", "fig_ax", "grid", "placeholder", "risk_map"]

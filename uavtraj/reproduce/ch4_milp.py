@@ -8,7 +8,7 @@ solves 5 random scenarios instead of 100, so its rows are *approximate* by const
 from __future__ import annotations
 
 import time
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -18,6 +18,7 @@ from ..milp.examples import example_1, example_2
 from ..milp.fixed import FixedHorizonConfig, compare_formulations, minimum_horizon, plan_fixed_horizon, threat_rects
 from ..milp.rhc import NODE_BUDGET, RhcConfig, RhcResult, plan_receding, turn_accel_limit
 from ..plotting import ch4 as plots
+from ..plotting import placeholder
 from ..risk import overall_risk
 from ..scenario import random_scenarios
 from ._registry import Result, register
@@ -134,9 +135,236 @@ def _ex1_task(task: tuple) -> dict:
             "trials": mh.trials, "dt": dt}
 
 
+# -- figure adapters: a result's arrays -> the arguments of uavtraj.plotting.ch4 ------------------------------
+def _not_computed(key: str, ax: Any, figsize: tuple[float, float]):
+    return placeholder(f"'{key}' is computed in the full profile only", ax, figsize=figsize)
+
+
+@dataclass(frozen=True)
+class _FixedPlan:
+    """One plan of ex-4.9 (``one120``, ``one130``, ``three``): path [km], speed, acceleration, boxes, radars, goal."""
+
+    N: int
+    dt: float
+    path: np.ndarray
+    speed: np.ndarray
+    accel: np.ndarray
+    boxes: np.ndarray
+    centres: np.ndarray
+    ranges: np.ndarray
+    goal: np.ndarray
+    v_max: float
+    a_max: float
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any], key: str) -> "_FixedPlan | None":
+        """The plan ``key``, or None when the profile did not solve it."""
+        if f"{key}_path" not in data:
+            return None
+        a = (lambda k: np.asarray(data[f"{key}_{k}"]))
+        return cls(int(data[f"{key}_N"]), float(data[f"{key}_dt"]), a("path"), a("speed"), a("accel"), a("rects"),
+                   a("centres"), a("ranges"), a("goal"), float(data["v_max"]), float(data["a_max"]))
+
+
+def _plan_adapter(fn: Any, key: str) -> Any:
+    def draw(res: Result, ax: Any = None):
+        p = _FixedPlan.from_data(res.data, key)
+        if p is None:
+            return _not_computed(key, ax, (6.0, 4.6))
+        return fn(p.path, boxes=p.boxes, centres=p.centres, ranges=p.ranges, goal=p.goal, N=p.N, ax=ax)
+
+    return draw
+
+
+def _profile_adapter(fn: Any, key: str, what: str) -> Any:
+    def draw(res: Result, ax: Any = None):
+        p = _FixedPlan.from_data(res.data, key)
+        if p is None:
+            return _not_computed(key, ax, (5.8, 3.4))
+        if what == "speed":
+            return fn(p.speed, dt=p.dt, v_max=p.v_max, ax=ax)
+        return fn(p.accel, dt=p.dt, a_max=p.a_max, ax=ax)
+
+    return draw
+
+
+_EX_4_9_FIGURES = {"fig_4_1": _plan_adapter(plots.fig_4_1, "one120"), "fig_4_2": _plan_adapter(plots.fig_4_2, "one130"),
+                   "fig_4_3": _profile_adapter(plots.fig_4_3, "one130", "speed"),
+                   "fig_4_4": _profile_adapter(plots.fig_4_4, "one130", "accel"),
+                   "fig_4_5": _plan_adapter(plots.fig_4_5, "three"),
+                   "fig_4_6": _profile_adapter(plots.fig_4_6, "three", "speed"),
+                   "fig_4_7": _profile_adapter(plots.fig_4_7, "three", "accel")}
+
+
+@dataclass(frozen=True)
+class _RhcRun:
+    """A receding-horizon run as :func:`_rhc_data` stores it (under a prefix): per UAV and step."""
+
+    t: np.ndarray
+    positions: np.ndarray
+    active: np.ndarray
+    speeds: np.ndarray
+    accels: np.ndarray
+    turn_rates: np.ndarray
+    solve_time: np.ndarray
+    step_t: np.ndarray
+    rescue: np.ndarray
+    pair_distance: np.ndarray
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any], prefix: str = "") -> "_RhcRun | None":
+        """The run stored under ``prefix``, or None when the profile did not fly it."""
+        if prefix + "positions" not in data:
+            return None
+        return cls(*(np.asarray(data[prefix + k]) for k in (
+            "t", "positions", "active", "speeds", "accels", "turn_rates", "solve_time", "step_t", "rescue",
+            "pair_distance")))
+
+    def flown(self, k: int) -> int:
+        """Number of positions of UAV ``k`` while it flies (its active steps and the start)."""
+        return int(np.count_nonzero(self.active[k])) + 1
+
+
+@dataclass(frozen=True)
+class _Threats:
+    """The radars of Example 2 [km], its goal and the limits of ex-4.11 / ex-4.12 (absent ones None)."""
+
+    centres: np.ndarray
+    ranges: np.ndarray
+    goal: np.ndarray
+    d_col: float
+    box_scale: float | None = None
+    v_min: float | None = None
+    v_max: float | None = None
+    a_max: float | None = None
+    step_dt: float | None = None
+    time_limit: float | None = None
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any]) -> "_Threats":
+        opt = {k: float(data[k]) for k in ("box_scale", "v_min", "v_max", "a_max", "step_dt", "time_limit")
+               if k in data}
+        return cls(np.asarray(data["centres"]), np.asarray(data["ranges"]), np.asarray(data["goal"]),
+                   float(data["d_col"]), **opt)
+
+
+@dataclass(frozen=True)
+class _BasinView:
+    """The deepest basin of ex-4.11 as :func:`_basin_data` stores it (the attributes of :class:`Basin`)."""
+
+    xs: np.ndarray
+    ys: np.ndarray
+    mask: np.ndarray
+    floor_point: np.ndarray
+    floor: float
+    level: float
+    passes: np.ndarray
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any]) -> "_BasinView | None":
+        if "basin_mask" not in data:
+            return None
+        return cls(np.asarray(data["basin_xs"]), np.asarray(data["basin_ys"]), np.asarray(data["basin_mask"]),
+                   np.asarray(data["basin_floor_point"]), float(data["basin_floor"]), float(data["basin_level"]),
+                   np.asarray(data["basin_passes"]))
+
+
+def _map_adapter(fn: Any, prefix: str, *, boxes: bool, basin: bool = False) -> Any:
+    def draw(res: Result, ax: Any = None):
+        run_ = _RhcRun.from_data(res.data, prefix)
+        if run_ is None:
+            return _not_computed(prefix + "positions", ax, (6.2, 5.6))
+        th = _Threats.from_data(res.data)
+        kw: dict[str, Any] = {"box_scale": th.box_scale} if boxes else {}
+        if basin:
+            kw["basin"] = _BasinView.from_data(res.data)
+        return fn(run_.positions, run_.active, centres=th.centres, ranges=th.ranges, goal=th.goal, ax=ax, **kw)
+
+    return draw
+
+
+def _speed_accel_adapter(fn: Any, k: int) -> Any:
+    def draw(res: Result, ax: Any = None):
+        r, th = _RhcRun.from_data(res.data), _Threats.from_data(res.data)
+        n = r.flown(k)
+        return fn(r.t[:n], r.speeds[k, :n], r.accels[k, : n - 1], v_min=th.v_min, v_max=th.v_max, a_max=th.a_max,
+                  ax=ax)
+
+    return draw
+
+
+def _fig_4_13(res: Result, ax: Any = None):
+    r, th = _RhcRun.from_data(res.data), _Threats.from_data(res.data)
+    return plots.fig_4_13(r.positions, r.solve_time, dt=float(r.t[1]), centres=th.centres, ranges=th.ranges,
+                          box_scale=th.box_scale, ax=ax)
+
+
+def _fig_4_14(res: Result, ax: Any = None):
+    r = _RhcRun.from_data(res.data)
+    return plots.fig_4_14(r.step_t, r.solve_time, r.rescue, step_dt=_Threats.from_data(res.data).step_dt, ax=ax)
+
+
+def _fig_4_15(res: Result, ax: Any = None):
+    return plots.fig_4_15(_RhcRun.from_data(res.data).solve_time, ax=ax)
+
+
+def _fig_4_16(res: Result, ax: Any = None):
+    r = _RhcRun.from_data(res.data)
+    return plots.fig_4_16(r.t[1:], r.turn_rates, ax=ax)
+
+
+def _distances_adapter(fn: Any, prefix: str) -> Any:
+    def draw(res: Result, ax: Any = None):
+        r = _RhcRun.from_data(res.data, prefix)
+        return fn(r.t, r.pair_distance, d_col=_Threats.from_data(res.data).d_col, ax=ax)
+
+    return draw
+
+
+_EX_4_11_FIGURES = {
+    "fig_4_9": _map_adapter(plots.fig_4_9, "", boxes=True),
+    **{f"fig_4_{10 + k}": _speed_accel_adapter(getattr(plots, f"fig_4_{10 + k}"), k) for k in range(3)},
+    "fig_4_13": _fig_4_13, "fig_4_14": _fig_4_14, "fig_4_15": _fig_4_15, "fig_4_16": _fig_4_16,
+    "fig_4_distances": _distances_adapter(plots.fig_4_distances, ""),
+    "fig_4_9_cost_to_go": _map_adapter(plots.fig_4_9_cost_to_go, "ctg_", boxes=True),
+    "fig_4_9_basin": _map_adapter(plots.fig_4_9_basin, "", boxes=True, basin=True),
+}
+
+
+@dataclass(frozen=True)
+class _RandomStudy:
+    """The per-scenario arrays of ex-4.12's random scenarios (printed cost)."""
+
+    peak_time: np.ndarray
+    total_time: np.ndarray
+    avg_risk: np.ndarray
+    flight_time: np.ndarray
+    reached: np.ndarray
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any]) -> "_RandomStudy":
+        return cls(np.asarray(data["peak_time"]), np.asarray(data["total_time"]), np.asarray(data["avg_risk"]),
+                   np.asarray(data["flight_time"]), np.asarray(data["reached"]).astype(bool))
+
+
+def _fig_4_18(res: Result, ax: Any = None):
+    s = _RandomStudy.from_data(res.data)
+    return plots.fig_4_18(s.peak_time, s.total_time, time_limit=_Threats.from_data(res.data).time_limit, ax=ax)
+
+
+def _fig_4_19(res: Result, ax: Any = None):
+    s = _RandomStudy.from_data(res.data)
+    return plots.fig_4_19(s.avg_risk, s.flight_time, s.reached, ax=ax)
+
+
+_EX_4_12_FIGURES = {"fig_4_18": _fig_4_18, "fig_4_19": _fig_4_19,
+                    "fig_4_20": _map_adapter(plots.fig_4_20, "mv_", boxes=False),
+                    "fig_4_21": _distances_adapter(plots.fig_4_21, "mv_"),
+                    "fig_4_20_cost_to_go": _map_adapter(plots.fig_4_20_cost_to_go, "mv_ctg_", boxes=False)}
+
+
 @register("ex-4.9", "Example 1: fixed-horizon MILP around one and three boxes (4.9, figs. 4.1-4.7)", page="milp",
-          figures=[plots.fig_4_1, plots.fig_4_2, plots.fig_4_3, plots.fig_4_4, plots.fig_4_5, plots.fig_4_6,
-                   plots.fig_4_7])
+          figures=_EX_4_9_FIGURES)
 def ex_4_9(profile: str) -> Result:
     quick = profile == "quick"
     dt = 2.0 if quick else 1.0
@@ -474,9 +702,7 @@ def _compute_until(res: RhcResult, k: int) -> float:
 
 
 @register("ex-4.11", "Example 2: receding-horizon MILP for three UAVs (4.11, figs. 4.9-4.16)", page="milp",
-          figures=[plots.fig_4_9, plots.fig_4_10, plots.fig_4_11, plots.fig_4_12, plots.fig_4_13, plots.fig_4_14,
-                   plots.fig_4_15,
-                   plots.fig_4_16, plots.fig_4_distances, plots.fig_4_9_cost_to_go, plots.fig_4_9_basin])
+          figures=_EX_4_11_FIGURES)
 def ex_4_11(profile: str) -> Result:
     quick = profile == "quick"
     if quick:
@@ -630,7 +856,7 @@ def _long_loiters(a: dict[str, np.ndarray]) -> str:
 
 
 @register("ex-4.12", "Dynamic boundaries: 100 random scenarios and three UAVs (4.12, figs. 4.18-4.21)", page="milp",
-          figures=[plots.fig_4_18, plots.fig_4_19, plots.fig_4_20, plots.fig_4_21, plots.fig_4_20_cost_to_go],
+          figures=_EX_4_12_FIGURES,
           heavy=True)
 def ex_4_12(profile: str) -> Result:
     quick = profile == "quick"
