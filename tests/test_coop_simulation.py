@@ -135,7 +135,15 @@ def test_ch7_mission_target_rows(tmp_path):
     s = rows[-1]
     assert s["min_separation"] >= s["safety_distance"] > 0 and s["mission_time"] > 0
     assert s["targets_neutralised"] <= s["targets_total"]
-    for name, fig in res.figures():
-        assert fig.axes, name
+    figs = res.figures()
+    assert [n for n, _ in figs] == [f"ch7-mission-{i}" for i in range(1, 7)]
+    ax = figs[0][1].axes[0]                       # the mission map: every UAV's flight, every threat
+    P = res.data["dense_positions"]
+    for i in range(P.shape[1]):
+        assert any(np.array_equal(ln.get_xydata(), P[:, i], equal_nan=True) for ln in ax.lines)
+    assert len(ax.patches) == len(res.data["threat_range"])
+    sep = figs[3][1].axes[0]                      # separation against the safety distance
+    assert sep.lines[1].get_ydata()[0] == s["safety_distance"]
+    assert np.nanmin(sep.lines[0].get_ydata()) == np.nanmin(res.data["separation"])
     t = reproduce.get("ch7-mission")
     assert t.page == "coop" and t.heavy

@@ -102,15 +102,41 @@ def test_no_threats_gives_the_straight_line():
     assert p.length == pytest.approx(np.hypot(80.0, 50.0))
 
 
+def _draws(ax, pts) -> bool:
+    """Whether a line of ``ax`` is exactly the points ``pts`` (their x, y)."""
+    pts = np.asarray(pts, dtype=float)[:, :2]
+    return any(np.array_equal(np.asarray(ln.get_xydata()), pts) for ln in ax.lines)
+
+
 @pytest.mark.parametrize("tid", CH6)
 def test_ch6_targets_run_and_draw(tid):
     res = reproduce.run(tid, "quick")
     js = res.to_json()
-    assert js["status"] in reproduce.STATUSES and js["rows"] and js["notes"]
+    # the thesis prints no coordinates for fig. 6.9, so the tuned path is a redrawing (approximate)
+    assert js["status"] == ("approximate" if tid == "fig-6.9" else "reproduced") and js["rows"] and js["notes"]
     json.dumps(js, allow_nan=False)
-    figs = res.figures()
-    assert figs and all(f.axes for _, f in figs)
     assert reproduce.get(tid).page == "graph"
+    figs = res.figures()
+    d = res.data
+    assert [n for n, _ in figs] == ([tid] if tid not in ("fig-6.9", "lclr-demo") else [f"{tid}-1", f"{tid}-2"])
+    ax = figs[0][1].axes[0]
+    if tid in ("fig-6.1", "fig-6.4", "fig-6.6"):        # finite edges, rays, nodes and sites of the diagram
+        assert [len(c.get_segments()) for c in ax.collections] == [len(d["finite"]), len(d["rays"])]
+        assert _draws(ax, d["sites"]) and _draws(ax, d["vertices"])
+    elif tid in ("fig-6.3", "fig-6.5", "fig-6.7"):      # every edge once, interior or border
+        assert sum(len(c.get_segments()) for c in ax.collections) == len(d["edges"])
+        assert _draws(ax, d["sites"]) and _draws(ax, d["xy"])
+    elif tid == "fig-6.2":
+        assert _draws(ax, d["sites"]) and ax.get_title() == "Delaunay triangulation, 30 threats"
+    elif tid == "eq-6.3.1":
+        assert _draws(ax, np.array([d["a"], d["b"]]))
+    elif tid == "fig-6.9":
+        assert _draws(ax, d["graph_waypoints"]) and _draws(ax, d["tuned"]) and len(ax.patches) == len(d["ranges"])
+        assert np.array_equal(figs[1][1].axes[0].lines[0].get_ydata(), d["path3d"][:, 2])
+    else:                                               # lclr-demo: the front, then the three picked paths
+        assert np.array_equal(ax.lines[0].get_xdata(), d["front_length"])
+        ax2 = figs[1][1].axes[0]
+        assert all(_draws(ax2, d[f"path_{i}"]) for i in d["picks"]) and len(ax2.patches) == len(d["ranges"])
 
 
 def test_complete_voronoi_targets_certify_the_partition():

@@ -203,6 +203,7 @@ def test_basin_note_names_the_example_2_pocket_and_the_climb_still_needed():
 def test_basin_figure_shades_the_basin_and_marks_floor_and_passes():
     import types
 
+    from uavtraj import reproduce
     from uavtraj.milp.examples import example_2
     from uavtraj.plotting.ch4 import fig_4_9_basin
     from uavtraj.reproduce.ch4_milp import _basin_data, _end_basins, _held
@@ -210,19 +211,25 @@ def test_basin_figure_shades_the_basin_and_marks_floor_and_passes():
     sc = example_2()
     rects = threat_rects(sc, 1.1)
     P = np.stack([np.linspace(np.array(v.start[:2]), [72.5, 100.0], 3) for v in sc.vehicles])
-    res = types.SimpleNamespace(positions=P, reached=np.zeros(3, bool), t=np.arange(3.0))
-    ends = _end_basins(sc, res, rects)
+    res_ = types.SimpleNamespace(positions=P, reached=np.zeros(3, bool), t=np.arange(3.0))
+    ends = _end_basins(sc, res_, rects)
     data = {"positions": P, "active": np.ones((3, 2), bool), "goal": np.array([170.0, 100.0]), "box_scale": 1.1,
             "centres": np.array([t.position[:2] for t in sc.threats]), "ranges": np.array([t.range for t in sc.threats]),
-            **_basin_data(ends, _held(res, ends))}
-    fig, ax = fig_4_9_basin(types.SimpleNamespace(data=data))
+            "d_col": 1.0, **_basin_data(ends, _held(res_, ends))}
+    res = reproduce.Result("ex-4.11", "Example 2", [{}], data=data)
+    fig, ax = res.figure("fig_4_9_basin")        # the registry's adapter reads the stored basin
     labels = [t.get_text() for t in ax.get_legend().get_texts()]
     assert "floor, phi = 97.5 km" in labels and "pass, phi = 135.0 km" in labels
     passes = [ln for ln in ax.get_lines() if ln.get_label().startswith("pass")][0]
     assert sorted(zip(passes.get_xdata(), passes.get_ydata())) == [(97.5, 37.5), (97.5, 162.5)]
     assert len(ax.collections) >= 2          # the shaded basin and the dashed pass contour
+    held = _held(res_, ends)
+    basin = ends[max(held, key=lambda k: ends[k].depth)]
+    fig, ax = fig_4_9_basin(P, data["active"], centres=data["centres"], ranges=data["ranges"], goal=data["goal"],
+                            box_scale=1.1, basin=basin)   # the library's Basin itself
+    assert "floor, phi = 97.5 km" in [t.get_text() for t in ax.get_legend().get_texts()]
     del data["basin_mask"]                   # no basin: a message instead of a map
-    fig, ax = fig_4_9_basin(types.SimpleNamespace(data=data))
+    fig, ax = res.figure("fig_4_9_basin")
     assert "nothing holds them" in ax.texts[0].get_text()
 
 

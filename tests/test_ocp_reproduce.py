@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
 
 from uavtraj import reproduce
-from uavtraj.plotting import ch3
 from uavtraj.reproduce import same_to_printed
 
 TABLES = {"table-3.2": "P", "table-3.3": "Q", "table-3.4": "R"}
@@ -55,12 +55,16 @@ def test_fig_3_13_refutes_the_line_claim():
 def test_figures_draw():
     for name in ("fig_3_3", "fig_3_10", "fig_3_12", "fig_3_16", "fig_3_19"):
         tid = "fig-" + name[4:].replace("_", ".")
-        fig, ax = getattr(ch3, name)(reproduce.run(tid, "quick"))
+        res = reproduce.run(tid, "quick")
+        fig, ax = res.figure(name)
         assert len(ax.lines) >= 3 and ax.get_xlabel()
+        if name in ("fig_3_10", "fig_3_19"):    # every optimal path drawn as it was computed
+            for i in range(len(res.data["values"])):
+                assert any(np.array_equal(ln.get_xydata(), res.data[f"path_{i}"]) for ln in ax.lines)
     r32 = reproduce.run("table-3.2", "quick")
-    assert len(ch3.mesh_refinement(r32)[1].lines) == 4
+    assert len(r32.figure("mesh_refinement")[1].lines) == 4
     r33 = reproduce.run("table-3.3", "quick")
-    fig, ax = ch3.detour(r33)
+    fig, ax = r33.figure("detour")
     assert ax.get_xscale() == "log" and len(ax.lines) >= 8
-    fig, ax = ch3.multistart_paths(r33, q1=1e-4)
+    fig, ax = r33.figure("multistart_paths", q1=1e-4)
     assert len(ax.lines) == 5  # four classes and the radars

@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 
 from uavtraj import reproduce
-from uavtraj.plotting import ch5
 from uavtraj.probabilistic import table_5_1_threats
 
 IDS = ["fig-5.6", "fig-5.7", "fig-5.8", "table-5.2"] + [f"fig-5.{n}" for n in range(9, 16)] + \
@@ -21,19 +20,47 @@ def test_all_targets_are_registered_on_the_page():
         assert tid in got and got[tid].page == "probabilistic"
 
 
+def _draws(ax, pts) -> bool:
+    """Whether a line of ``ax`` is exactly the points ``pts`` (their x, y)."""
+    pts = np.asarray(pts, dtype=float)[:, :2]
+    return any(np.array_equal(np.asarray(ln.get_xydata()), pts) for ln in ax.lines)
+
+
 @pytest.mark.parametrize("tid", IDS)
 def test_json_contract_and_figures(tid):
     res = reproduce.run(tid, "quick")
     js = res.to_json()
     assert list(js) == ["target", "title", "rows", "notes", "status", "cause"] and js["rows"]
     json.dumps(js, allow_nan=False)
-    assert js["status"] in reproduce.STATUSES and (js["status"] == "reproduced" or js["notes"])
+    # inputs the thesis does not print: none of these is reproduced digit for digit
+    assert js["status"] in ("approximate", "differs") and js["cause"] and js["notes"]
     for row in js["rows"]:
         for k in row:
             if k.endswith("_thesis"):
                 assert k[: -len("_thesis")] in row
-    for _, fig in res.figures():
-        assert fig.axes
+    figs = res.figures()
+    n = int(tid.split(".")[-1]) if tid.startswith("fig") else None
+    assert [name for name, _ in figs] == ([] if n is None else [tid])
+    if n is None:
+        return
+    ax = figs[0][1].axes[0]
+    d = res.data
+    if n == 6:                                  # one path per threshold
+        assert all(_draws(ax, d[f"path_{i}"]) for i in range(len(d["alphas"])))
+    elif n in (7, 8):                           # the sweep: one point per threshold
+        y = d["distance"] if n == 7 else 100.0 * d["average_risk"]
+        assert np.array_equal(ax.lines[0].get_xydata(), np.column_stack([d["alpha"], y]))
+    elif n in (14, 15):                         # 3D: the path in the air, a circle per SAM on the ground
+        assert np.array_equal(np.column_stack(ax.lines[0].get_data_3d()), d["path"])
+        assert len(ax.lines) == 2 + len(d["threats"])
+    elif n == 20:                               # exposure against time [min] of the three strategies
+        assert [ln.get_label() for ln in ax.lines] == ["PA", "HCCM", "HCIM"]
+        assert all(np.array_equal(ln.get_xdata(), d[f"t_{ln.get_label()}"]) for ln in ax.lines)
+    elif n >= 21:                               # the three paths so far and the threats then
+        assert all(_draws(ax, d[f"path_{s}"]) for s in ("PA", "HCCM", "HCIM"))
+        assert len(ax.patches) == len(d["threats"])
+    else:                                       # figs. 5.9-5.13: the order's path
+        assert _draws(ax, d["path"]) and ax.get_title() == "order " + " ".join(str(k) for k in d["order"])
 
 
 def test_table_5_1_data_as_printed():
@@ -87,13 +114,13 @@ def test_snapshots_follow_the_same_runs():
 
 
 def test_figure_artists():
-    fig, ax = ch5.fig_5_6(reproduce.run("fig-5.6", "quick"))
+    fig, ax = reproduce.run("fig-5.6", "quick").figure("fig_5_6")
     assert len([ln for ln in ax.get_lines() if ln.get_label().startswith("alpha")]) == 3
-    fig, ax = ch5.fig_5_20(reproduce.run("fig-5.20", "quick"))
+    fig, ax = reproduce.run("fig-5.20", "quick").figure("fig_5_20")
     assert [ln.get_label() for ln in ax.get_lines()] == ["PA", "HCCM", "HCIM"]
-    fig, ax = ch5.fig_5_7(reproduce.run("fig-5.7", "quick"))
+    fig, ax = reproduce.run("fig-5.7", "quick").figure("fig_5_7")
     assert len(ax.get_lines()[0].get_xdata()) == 12
-    fig, ax = ch5.fig_5_25(reproduce.run("fig-5.25", "quick"))
+    fig, ax = reproduce.run("fig-5.25", "quick").figure("fig_5_25")
     assert {"PA", "HCCM", "HCIM"} <= {ln.get_label() for ln in ax.get_lines()}
-    fig, ax = ch5.fig_5_14(reproduce.run("fig-5.14", "quick"))
+    fig, ax = reproduce.run("fig-5.14", "quick").figure("fig_5_14")
     assert ax.name == "3d"

@@ -121,14 +121,15 @@ def test_decimals_of():
 
 
 def test_figures_draw_the_curves():
-    from uavtraj.plotting import ch5
-
-    fig, ax = ch5.fig_5_1(reproduce.run("fig-5.1", "quick"))
+    res = reproduce.run("fig-5.1", "quick")
+    fig, ax = res.figure("fig_5_1")
     assert len(ax.get_lines()) == 4  # three curves and the x0 marker
     assert [t.get_text() for t in ax.get_legend().get_texts()] == ["s = 0.5", "s = 1", "s = 2"]
-    fig, ax = ch5.fig_5_3()
+    for line, y in zip(ax.get_lines(), res.data["y"]):
+        np.testing.assert_array_equal(line.get_xydata(), np.column_stack([res.data["x"], y]))
+    fig, ax = reproduce.run("fig-5.3", "quick").figure("fig_5_3")
     assert ax.get_ylabel() == "$p_{cr}(h)$"
-    fig, ax = ch5.fig_5_2()
+    fig, ax = reproduce.run("fig-5.2", "quick").figure("fig_5_2")
     assert ax.get_xlabel().startswith("ground range")
     names = [n for n, _ in reproduce.run("fig-5.2", "quick").figures()]
     assert names == ["fig-5.2"]

@@ -220,6 +220,13 @@ class _RhcRun:
             "t", "positions", "active", "speeds", "accels", "turn_rates", "solve_time", "step_t", "rescue",
             "pair_distance")))
 
+    @staticmethod
+    def paths(data: dict[str, Any], prefix: str = "") -> tuple[np.ndarray, np.ndarray] | None:
+        """Only ``(positions, active)`` of the run stored under ``prefix`` (None when not flown)."""
+        if prefix + "positions" not in data:
+            return None
+        return np.asarray(data[prefix + "positions"]), np.asarray(data[prefix + "active"])
+
     def flown(self, k: int) -> int:
         """Number of positions of UAV ``k`` while it flies (its active steps and the start)."""
         return int(np.count_nonzero(self.active[k])) + 1
@@ -271,14 +278,14 @@ class _BasinView:
 
 def _map_adapter(fn: Any, prefix: str, *, boxes: bool, basin: bool = False) -> Any:
     def draw(res: Result, ax: Any = None):
-        run_ = _RhcRun.from_data(res.data, prefix)
-        if run_ is None:
+        flown = _RhcRun.paths(res.data, prefix)
+        if flown is None:
             return _not_computed(prefix + "positions", ax, (6.2, 5.6))
         th = _Threats.from_data(res.data)
         kw: dict[str, Any] = {"box_scale": th.box_scale} if boxes else {}
         if basin:
             kw["basin"] = _BasinView.from_data(res.data)
-        return fn(run_.positions, run_.active, centres=th.centres, ranges=th.ranges, goal=th.goal, ax=ax, **kw)
+        return fn(*flown, centres=th.centres, ranges=th.ranges, goal=th.goal, ax=ax, **kw)
 
     return draw
 
