@@ -237,9 +237,9 @@ def _detour(res: Result, ax: Any = None):
 def _multistart_paths(res: Result, ax: Any = None, *, q1: float = 0.0):
     v = _DetourData.from_data(res.data)
     runs = [r for r in v.multistart if r["q1"] == q1]
-    return plots.multistart_paths([r["class"] for r in runs], [v.multistart_paths[(float(q1), r["class"])] for r in runs],
-                                  [r["J_dis"] for r in runs], [r["length"] for r in runs],
-                                  [r["minimiser"] for r in runs], q1=q1, ax=ax)
+    paths = [v.multistart_paths[(float(q1), r["class"])] for r in runs]
+    return plots.multistart_paths([r["class"] for r in runs], paths, [r["J_dis"] for r in runs],
+                                  [r["length"] for r in runs], [r["minimiser"] for r in runs], q1=q1, ax=ax)
 
 
 def _figures(*names: str) -> dict[str, Any]:
