@@ -30,7 +30,7 @@ QUICK_STATUS = {
     "fig-6.4": "reproduced", "fig-6.5": "reproduced", "fig-6.6": "reproduced", "fig-6.7": "reproduced",
     "fig-6.9": "approximate", "fig-6.11": "approximate", "fig-6.12": "approximate", "fig-6.13": "approximate",
     "fig-6.14": "approximate", "fig-6.15": "approximate", "fig-6.16": "approximate", "fig-6.17": "approximate",
-    "fig-6.18": "differs", "fig-6.19": "differs", "fig-6.20": "approximate", "fig-6.21": "approximate",
+    "fig-6.18": "approximate", "fig-6.19": "differs", "fig-6.20": "approximate", "fig-6.21": "approximate",
     "fig-6.22": "approximate", "ch7-mission": "reproduced", "ch7-robustness": "reproduced",
     "lclr-demo": "reproduced",
 }
