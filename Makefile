@@ -37,7 +37,7 @@ venv: $(VENV)/.installed-test+book+dask
 # code changed recompute).  BOOK_OUT is the build directory, BOOK_PROFILE the fidelity.
 define build_book
 	@start=$$(date +%s); out=$(1)/_build; mkdir -p $$out; all=; \
-	fp=$$($(BIN)/python -c "from uavtraj.reproduce._registry import code_fingerprint as f; print(f())"); \
+	fp=$$($(BIN)/python -c "from uavtraj.reproduce._cache import code_fingerprint as f; print(f())"); \
 	if [ "$$(cat $$out/.uavtraj-code 2>/dev/null)" != "$$fp" ]; then \
 	  echo "library code changed since the last build: re-running every page"; rm -rf $$out/.jupyter_cache; all=--all; fi; \
 	UAVTRAJ_PROFILE=$(2) $(BIN)/jupyter-book build book --path-output $(1) --builder $(or $(3),html) $$all \

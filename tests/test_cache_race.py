@@ -14,12 +14,13 @@ import textwrap
 
 import numpy as np
 
-from uavtraj.reproduce import _registry
+from uavtraj.reproduce import _cache
 
 WRITER = textwrap.dedent("""
     import sys
     import numpy as np
-    from uavtraj.reproduce._registry import Result, _store
+    from uavtraj.reproduce._cache import _store
+    from uavtraj.reproduce._result import Result
     w = int(sys.argv[1])
     for i in range(60):
         _store(Result("fig-5.1", "race", [{"writer": w, "i": i}], profile="quick",
@@ -34,7 +35,7 @@ def test_two_writers_and_a_reader_on_one_key(tmp_path, monkeypatch):
              for w in (1, 2)]
     seen = {1: 0, 2: 0}
     while any(p.poll() is None for p in procs):
-        r = _registry._load_cached("fig-5.1", "quick")
+        r = _cache._load_cached("fig-5.1", "quick")
         if r is None:
             continue
         w = r.rows[0]["writer"]
@@ -42,21 +43,21 @@ def test_two_writers_and_a_reader_on_one_key(tmp_path, monkeypatch):
         seen[w] += 1
     for p in procs:
         assert p.wait() == 0, p.stderr.read()
-    final = _registry._load_cached("fig-5.1", "quick")
+    final = _cache._load_cached("fig-5.1", "quick")
     assert final is not None and np.all(final.data["a"] == final.rows[0]["writer"])
     assert sum(seen.values()) > 0
-    js, npz = _registry._cache_paths("fig-5.1", "quick")
+    js, npz = _cache._cache_paths("fig-5.1", "quick")
     assert sorted(p.name for p in js.parent.iterdir()) == sorted([js.name, npz.name])  # no temporary left
 
 
 def test_a_torn_or_foreign_entry_is_a_miss(tmp_path, monkeypatch):
     monkeypatch.setenv("UAVTRAJ_CACHE", str(tmp_path))
-    _registry._store(_registry.Result("fig-5.1", "x", [{"v": 1}], profile="quick", data={"a": np.arange(3.0)}))
-    js, npz = _registry._cache_paths("fig-5.1", "quick")
+    _cache._store(_cache.Result("fig-5.1", "x", [{"v": 1}], profile="quick", data={"a": np.arange(3.0)}))
+    js, npz = _cache._cache_paths("fig-5.1", "quick")
     good = npz.read_bytes()
     npz.write_bytes(good[: len(good) // 2])                     # torn .npz (BadZipFile)
-    assert _registry._load_cached("fig-5.1", "quick") is None
+    assert _cache._load_cached("fig-5.1", "quick") is None
     npz.write_bytes(good)
-    assert _registry._load_cached("fig-5.1", "quick").rows == [{"v": 1}]
+    assert _cache._load_cached("fig-5.1", "quick").rows == [{"v": 1}]
     js.write_text(js.read_text()[:-20])                          # torn .json
-    assert _registry._load_cached("fig-5.1", "quick") is None
+    assert _cache._load_cached("fig-5.1", "quick") is None

@@ -251,7 +251,7 @@ ENV_CASES = [
                          if isinstance(v, dict) else v)
 def test_bad_environment(work, capsys, monkeypatch, env, needle):
     from uavtraj import _env, reproduce
-    from uavtraj.reproduce import _registry
+    from uavtraj.reproduce import _cache
 
     root, s, out = work
     for k, v in env.items():
@@ -259,7 +259,7 @@ def test_bad_environment(work, capsys, monkeypatch, env, needle):
     monkeypatch.setattr(sys.stderr, "isatty", lambda: True)  # the bars would be asked for
     with pytest.raises(uavtraj.ScenarioError, match=needle):
         {"UAVTRAJ_WORKERS": _env.workers, "UAVTRAJ_QUIET": _env.quiet,
-         "UAVTRAJ_PROFILE": reproduce.current_profile, "UAVTRAJ_CACHE": _registry.cache_dir}[needle]()
+         "UAVTRAJ_PROFILE": reproduce.current_profile, "UAVTRAJ_CACHE": _cache.cache_dir}[needle]()
 
 
 # -- through the installed entry point ----------------------------------------------------------------

@@ -63,38 +63,41 @@ def test_cache_round_trip_and_force():
 
 
 def test_cache_key_depends_on_profile_and_code(monkeypatch):
-    from uavtraj.reproduce import _registry
+    from uavtraj.reproduce import _cache
 
-    a = _registry._key("fig-5.1", "quick")
-    assert a != _registry._key("fig-5.1", "full")
-    monkeypatch.setattr(_registry, "target_fingerprint", lambda t: "changed")
-    assert _registry._key("fig-5.1", "quick") != a
+    a = _cache._key("fig-5.1", "quick")
+    assert a != _cache._key("fig-5.1", "full")
+    monkeypatch.setattr(_cache, "target_fingerprint", lambda t: "changed")
+    assert _cache._key("fig-5.1", "quick") != a
 
 
 def test_fingerprint_follows_the_imports_of_the_target():
-    from uavtraj.reproduce import _registry
+    from uavtraj.reproduce import _cache
 
-    deps = _registry._dependencies(reproduce.get("fig-5.1").func.__module__)
+    deps = _cache._dependencies(reproduce.get("fig-5.1").func.__module__)
     # the risk model and what it imports count; plotting (drawn from cached data) does not
     assert {"uavtraj", "uavtraj.risk", "uavtraj.scenario", "uavtraj.errors", "uavtraj.reproduce.ch5_risk"} <= set(deps)
     assert not any(d.startswith("uavtraj.plotting") for d in deps)
     assert "uavtraj.exposure" not in deps  # re-exported by uavtraj/__init__, but not used here
+    # the registry's infrastructure counts (a changed Result changes every key); display does not
+    assert {"uavtraj.reproduce._registry", "uavtraj.reproduce._result", "uavtraj.reproduce._cache"} <= set(deps)
+    assert "uavtraj.reproduce._display" not in deps and "uavtraj.reproduce.ch3_ocp" not in deps
 
 
 def test_each_target_has_its_own_cache_entry():
-    from uavtraj.reproduce import _registry
+    from uavtraj.reproduce import _cache
 
-    paths = {_registry._cache_paths(t, "quick")[0] for t in ("fig-5.1", "fig-5.2", "fig-5.3")}
+    paths = {_cache._cache_paths(t, "quick")[0] for t in ("fig-5.1", "fig-5.2", "fig-5.3")}
     assert len(paths) == 3
     for t in ("fig-5.1", "fig-5.2", "fig-5.3"):
         assert reproduce.run(t, "quick").target == t
 
 
 def test_damaged_cache_entry_is_recomputed():
-    from uavtraj.reproduce import _registry
+    from uavtraj.reproduce import _cache
 
     reproduce.run("fig-5.1", "quick", force=True)
-    js, _ = _registry._cache_paths("fig-5.1", "quick")
+    js, _ = _cache._cache_paths("fig-5.1", "quick")
     js.write_text("{not json")
     assert reproduce.run("fig-5.1", "quick").status == "reproduced"
 

@@ -15,7 +15,7 @@ import pytest
 
 from uavtraj import reproduce
 from uavtraj.cli import main
-from uavtraj.reproduce import Result, _registry
+from uavtraj.reproduce import Result, _cache, _display, _registry, _result
 from uavtraj.reproduce import ch3_ocp as ch3
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
@@ -40,7 +40,7 @@ def test_statuses_are_the_five_kinds():
     ("differs", "order 4 is 32 % shorter, not explained yet", ["n"]),
 ])
 def test_valid_pairs(status, cause, notes):
-    _registry.check_status(status, cause, notes)
+    _result.check_status(status, cause, notes)
     r = Result("x", "t", [], notes=notes, status=status, cause=cause)
     assert r.to_json()["cause"] == cause
 
@@ -53,14 +53,14 @@ def test_valid_pairs(status, cause, notes):
     ("differs", "   ", ["n"], "needs a one-line cause"),
     ("approximate", "first line\nsecond line", ["n"], "one line"),
     ("approximate", "first line\u2028second line", ["n"], "one line"),
-    ("approximate", "x" * (_registry.CAUSE_MAX + 1), ["n"], "at most"),
+    ("approximate", "x" * (_result.CAUSE_MAX + 1), ["n"], "at most"),
     ("erratum", "the thesis is wrong", ["n"], "verdict"),
     ("differs", "not known yet", [], "note"),
     ("approximate", 3, ["n"], "string"),
 ])
 def test_invalid_pairs(status, cause, notes, match):
     with pytest.raises(ValueError, match=match):
-        _registry.check_status(status, cause, notes)
+        _result.check_status(status, cause, notes)
     with pytest.raises(ValueError, match=match):
         Result("x", "t", [], notes=notes, status=status, cause=cause)
 
@@ -90,12 +90,12 @@ def test_cache_round_trips_the_cause_and_an_entry_without_one_is_a_miss():
     assert r1.status == "approximate" and r1.cause
     r2 = reproduce.run("fig-6.9", "quick")
     assert r2.cause == r1.cause and r2.to_json() == r1.to_json()
-    js, _ = _registry._cache_paths("fig-6.9", "quick")
+    js, _ = _cache._cache_paths("fig-6.9", "quick")
     blob = json.loads(js.read_text())
     assert blob["result"]["cause"] == r1.cause
     del blob["result"]["cause"]  # an entry written before causes existed
     js.write_text(json.dumps(blob))
-    assert _registry._load_cached("fig-6.9", "quick") is None
+    assert _cache._load_cached("fig-6.9", "quick") is None
     assert reproduce.run("fig-6.9", "quick").cause == r1.cause
 
 
@@ -116,9 +116,9 @@ def test_contract_of_the_cheap_targets(cheap):
 
 
 def test_status_rows_carry_the_cause(cheap):
-    rows = {r["target"]: r for r in _registry.status_rows("quick", compute=False)}
+    rows = {r["target"]: r for r in _display.status_rows("quick", compute=False)}
     assert all(r["cause"] == "" and r["status"] == "" for r in rows.values())
-    cat = [r for r in _registry.catalogue_rows("quick", compute=False)]
+    cat = [r for r in _display.catalogue_rows("quick", compute=False)]
     assert all("cause" in r for r in cat)
 
 

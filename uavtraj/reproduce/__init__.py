@@ -7,26 +7,11 @@ True
 'reproduced'
 """
 
-from ._registry import (
-    PROFILES,
-    STATUSES,
-    Result,
-    Target,
-    cache_dir,
-    catalogue_rows,
-    current_profile,
-    decimals_of,
-    figure,
-    get,
-    is_timing,
-    register,
-    run,
-    same_to_printed,
-    show,
-    status_rows,
-    table,
-    targets,
-)
+from ._cache import cache_dir
+from ._compare import decimals_of, same_to_printed
+from ._display import catalogue_rows, show, status_rows, table
+from ._registry import PROFILES, Target, current_profile, figure, get, register, run, targets
+from ._result import STATUSES, Result, is_timing
 
 __all__ = [
     "PROFILES",

@@ -30,7 +30,9 @@ from ..ocp.thesis import COST_FACTOR, UNEQUAL, VALUES, geometry
 from ..ocp.two_radar import (class_guesses, detour_sweep, has_minimiser, indirect_check, mesh_refinement,
                              multistart, passing_class, solve_between)
 from ..plotting import ch3 as plots
-from ._registry import Result, decimals_of, register, run, same_to_printed
+from ._compare import decimals_of, same_to_printed
+from ._registry import register, run
+from ._result import Result
 
 COLS = ("J_grad", "J_dis", "l_star", "J_comp", "l_comp", "J_line", "l_line")
 

@@ -23,7 +23,8 @@ from ..plotting import ch4 as plots
 from ..plotting import placeholder
 from ..risk import overall_risk
 from ..scenario import random_scenarios
-from ._registry import Result, register
+from ._registry import register
+from ._result import Result
 
 #: Printed values of Example 1 (4.9).
 EX1_THESIS = {

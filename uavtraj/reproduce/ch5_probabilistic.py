@@ -56,7 +56,8 @@ from ..probabilistic.scenarios import (
 )
 from ..risk import DEFAULT_MODEL, RiskModel, destruction_probability, overall_risk
 from ..scenario import Scenario
-from ._registry import Result, register
+from ._registry import register
+from ._result import Result
 
 #: Thresholds of the sweep of 5.4 (figs. 5.7, 5.8).
 ALPHAS = (0.001, 0.01, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0)

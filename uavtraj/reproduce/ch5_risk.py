@@ -15,7 +15,8 @@ import numpy as np
 from ..plotting import ch5 as plots
 from ..risk import RiskModel, crash_probability, hit_probability, soft_step
 from ..scenario import Threat
-from ._registry import Result, register
+from ._registry import register
+from ._result import Result
 
 # -- figure adapters: a result's arrays -> the arguments of uavtraj.plotting.ch5 ------------------------------
 @dataclass(frozen=True)

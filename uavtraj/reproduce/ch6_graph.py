@@ -32,7 +32,8 @@ from ..graph import (
 from ..graph.costs import segment_threat_cost
 from ..plotting import ch6 as plots
 from ..scenario import Area, random_scenario
-from ._registry import Result, register
+from ._registry import register
+from ._result import Result
 
 #: (number of threats, side of the square area [km], seed) of figs. 6.1-6.7.
 VORONOI_CASES = {30: (250.0, 61), 50: (200.0, 64), 100: (200.0, 66)}

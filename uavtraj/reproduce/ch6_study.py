@@ -18,7 +18,9 @@ import numpy as np
 
 from ..plotting import study as plots
 from ..scenario import random_scenario
-from ._registry import Result, cache_dir, is_timing, register
+from ._cache import cache_dir
+from ._registry import register
+from ._result import Result, is_timing
 
 #: The methods of 6.6.3 and the extra runs the figures need.
 THESIS_METHODS = ("M1", "M2", "M3", "M4", "M5")

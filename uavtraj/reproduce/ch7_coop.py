@@ -16,7 +16,8 @@ import numpy as np
 from ..coop.mission import default_mission, mission_from_scenario
 from ..coop.simulation import MissionResult, simulate
 from ..plotting import ch7 as plots
-from ._registry import Result, register
+from ._registry import register
+from ._result import Result
 
 _NEW = ("New result: the thesis proposes this architecture but reports no simulation of it (7.9), so no printed "
         "value exists; the columns are the metrics the architecture is judged by.")

@@ -97,7 +97,7 @@ def register_method(key: str, name: str, config: dict[str, Any] | None = None, c
 
 
 def _code_fingerprint(modules: Sequence[str]) -> str:
-    from ..reproduce._registry import _dependencies, _module_file
+    from ..reproduce._cache import _dependencies, _module_file
 
     files: set[str] = set()
     for mod in modules:
