@@ -425,35 +425,11 @@ class _Simulation:
                 self._release(n, t, "status changed")
                 continue
             cls = spec.classes[st.uav_class]
-            alive = self._alive(c)
             if st.task_kind in (CONFIRM, ASSESS) and d <= spec.task_radius and not (
                     st.task_kind == ASSESS and _last_attacker(rec) == n):
-                sensor = task_sensor(cls.expertise[st.task_kind - 1], spec.task_radius)
-                b = read(np.array([alive]), sensor, self.rng_read)
-                ib.target_map[c] = apply_readings(ib.target_map[c:c + 1], b, sensor)[0]
-                ib.status[c] = after_task_reading(ib.status[c:c + 1], ib.target_map[c:c + 1], self.th)[0]
-                rt.did_task = True
-                if before == ASSESS and ib.status[c] == IGNORE:
-                    rec.neutralised = True
-                    self.log(t, f"{n}: loss assessment at {rec.name} passed (p = {ib.target_map[c]:.3f})")
-                elif before == ASSESS and ib.status[c] == ATTACK:
-                    self.log(t, f"{n}: loss assessment at {rec.name} failed: attack again")
-                elif before == CONFIRM and ib.status[c] == ATTACK:
-                    self.log(t, f"{n}: target {rec.name} confirmed (p = {ib.target_map[c]:.3f})")
-                elif before == CONFIRM and ib.status[c] == SEARCH:
-                    self.log(t, f"{n}: {rec.name} not confirmed (p = {ib.target_map[c]:.3f})")
+                self._task_reading(n, t, rec, cls, before)
             elif st.task_kind == ATTACK and d <= spec.task_radius and st.munitions > 0:
-                st.munitions -= 1
-                pD = cls.kill_probability
-                kill = bool(self.rng_attack.random() < pD)
-                k = self.target_truth_index.get(c)
-                if kill and k is not None and self.alive[k]:
-                    self.alive[k] = False
-                ib.target_map[c] = apply_attack(ib.target_map[c], pD)
-                ib.status[c] = after_attack(ib.status[c:c + 1], ib.target_map[c:c + 1], self.th)[0]
-                rec.attacked_by.append(n)
-                rt.did_task = True
-                self.log(t, f"{n} attacks {rec.name} (p_D = {pD:g}; p -> {ib.target_map[c]:.3f})")
+                self._attack(n, t, rec, cls)
             after = int(ib.status[c])
             if after != st.task_kind:
                 self._release(n, t, "task done")
@@ -462,6 +438,41 @@ class _Simulation:
             elif rt.did_task and st.task_kind == SEARCH and d > spec.search.radius:
                 self._release(n, t, "pass over")
         self._bookkeeping(t)
+
+    def _task_reading(self, n: str, t: float, rec: Any, cls: Any, before: int) -> None:
+        """A confirmation or loss-assessment reading of ``n`` at its target (7.3), and what it decides."""
+        ib, spec = self.ib, self.spec
+        st, c = ib.uavs[n], rec.cell
+        sensor = task_sensor(cls.expertise[st.task_kind - 1], spec.task_radius)
+        b = read(np.array([self._alive(c)]), sensor, self.rng_read)
+        ib.target_map[c] = apply_readings(ib.target_map[c:c + 1], b, sensor)[0]
+        ib.status[c] = after_task_reading(ib.status[c:c + 1], ib.target_map[c:c + 1], self.th)[0]
+        self.rt[n].did_task = True
+        if before == ASSESS and ib.status[c] == IGNORE:
+            rec.neutralised = True
+            self.log(t, f"{n}: loss assessment at {rec.name} passed (p = {ib.target_map[c]:.3f})")
+        elif before == ASSESS and ib.status[c] == ATTACK:
+            self.log(t, f"{n}: loss assessment at {rec.name} failed: attack again")
+        elif before == CONFIRM and ib.status[c] == ATTACK:
+            self.log(t, f"{n}: target {rec.name} confirmed (p = {ib.target_map[c]:.3f})")
+        elif before == CONFIRM and ib.status[c] == SEARCH:
+            self.log(t, f"{n}: {rec.name} not confirmed (p = {ib.target_map[c]:.3f})")
+
+    def _attack(self, n: str, t: float, rec: Any, cls: Any) -> None:
+        """``n`` releases one munition at its target: a kill with probability ``p_D``, and the Bayes update."""
+        ib = self.ib
+        st, c = ib.uavs[n], rec.cell
+        st.munitions -= 1
+        pD = cls.kill_probability
+        kill = bool(self.rng_attack.random() < pD)
+        k = self.target_truth_index.get(c)
+        if kill and k is not None and self.alive[k]:
+            self.alive[k] = False
+        ib.target_map[c] = apply_attack(ib.target_map[c], pD)
+        ib.status[c] = after_attack(ib.status[c:c + 1], ib.target_map[c:c + 1], self.th)[0]
+        rec.attacked_by.append(n)
+        self.rt[n].did_task = True
+        self.log(t, f"{n} attacks {rec.name} (p_D = {pD:g}; p -> {ib.target_map[c]:.3f})")
 
     def _alive(self, cell: int) -> bool:
         k = self.target_truth_index.get(int(cell))
