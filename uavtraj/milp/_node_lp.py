@@ -1,0 +1,288 @@
+r"""The node LP of the disjunctive branch and bound: one HiGHS LP for the whole search.
+
+The base model of a :class:`~uavtraj.milp.problem.TrajectoryProblem` plus the row of
+every alternative of every disjunction, each with an infinite upper bound until a node
+forces it (:class:`NodeLp`).  A node is then a few bound changes and a dual simplex from
+the basis of a node solved before it, never a rebuild.  Two exact reductions shrink the
+LP: the 1-norm slacks as a variable split (:math:`z - z_f = p - q`, cost :math:`p + q`;
+two rows fewer per slack) and the base rows implied by the column bounds dropped.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import scipy.sparse as sp
+
+from ._highs import SolverOptions, _new_highs
+
+__all__ = ["NodeLp"]
+
+
+class NodeLp:
+    """One HiGHS LP for the whole search: the base model plus every row of every group, inactive until forced.
+
+    Forcing alternative ``k`` of group ``g`` sets the upper bound of its row to ``beta``
+    (and frees the group's soft variable from its best value to ``[0, 1]``); releasing it
+    sets the bound back to ``+inf``.  The LP is never rebuilt, so each node starts the
+    dual simplex from the basis of the node solved before it (or from a stored basis).
+
+    Parameters
+    ----------
+    problem : TrajectoryProblem
+    fams : list of Disjunction
+        The problem's disjunctions.
+    trivial : list of ndarray of bool
+        Per family, (G,): groups that always hold within the column bounds (left out).
+    options : SolverOptions
+        ``threads`` and ``random_seed`` of the HiGHS instance.
+    split : bool
+        The 1-norm slacks as a variable split (:meth:`_split`).
+    drop_redundant : bool
+        Drop the base rows that hold for every point within the column bounds.
+    """
+
+    def __init__(self, problem, fams, trivial, options: SolverOptions, *, split: bool = True,
+                 drop_redundant: bool = True) -> None:
+        import highspy
+
+        base = problem.base.build()
+        self.n = base.n_vars
+        self.integer = bool(base.n_integer)
+        A0 = base.A.tocsr()
+        m0 = A0.shape[0]
+        rows, cols, vals = [], [], []
+        rl, ru = [], []
+        c_soft, lb_soft, ub_soft = [], [], []
+        self.row_of: list[np.ndarray] = []        # (G, K) LP row of each alternative (-1: trivial group)
+        self.col_of: list[np.ndarray] = []        # (G, S) LP column of each soft variable
+        self.rhs: list[np.ndarray] = []
+        self.best: list[np.ndarray] = []
+        r_next, c_next = m0, self.n
+        for f, d in enumerate(fams):
+            G, K = d.shape
+            S = d.n_soft
+            keep = np.flatnonzero(~trivial[f])
+            row = np.full((G, K), -1, dtype=np.int64)
+            row[keep] = r_next + np.arange(keep.size * K).reshape(-1, K)
+            col = np.full((G, max(S, 1)), -1, dtype=np.int64)
+            if S:
+                col[keep] = c_next + np.arange(keep.size * S).reshape(-1, S)
+                best = d.m_best()
+                c_soft.append(d.m_cost[keep].ravel())
+                lb_soft.append(best[keep].ravel())
+                ub_soft.append(best[keep].ravel())
+                c_next += keep.size * S
+            L = d.cols.shape[2]
+            rr = np.broadcast_to(row[keep][..., None], (keep.size, K, L))
+            rows.append(rr.ravel())
+            cols.append(d.cols[keep].ravel())
+            vals.append(d.vals[keep].ravel())
+            if S:
+                slot = np.maximum(d.m_slot, 0)
+                has = np.broadcast_to(d.m_slot >= 0, (keep.size, K))
+                rows.append(row[keep][has])
+                cols.append(col[keep][:, slot][has])
+                vals.append(d.m_coef[keep][has])
+            rl.append(np.full(keep.size * K, -np.inf))
+            ru.append(np.full(keep.size * K, np.inf))
+            r_next += keep.size * K
+            self.row_of.append(row)
+            self.col_of.append(col)
+            self.rhs.append(np.asarray(d.rhs))
+            self.best.append(d.m_best() if S else np.zeros((G, 0)))
+        n_all, m_all = c_next, r_next
+        coo = A0.tocoo()
+        R = np.concatenate([coo.row] + rows)
+        Cc = np.concatenate([coo.col] + cols)
+        V = np.concatenate([coo.data] + vals)
+        nz = V != 0.0
+        A = sp.csc_matrix((V[nz], (R[nz], Cc[nz])), shape=(m_all, n_all))
+        A.sum_duplicates()
+        cat = (lambda a, parts: np.concatenate([a] + parts) if parts else a)
+        c = cat(base.c, c_soft)
+        lb = cat(base.lb, lb_soft)
+        ub = cat(base.ub, ub_soft)
+        self.rl = cat(base.rl, rl)
+        self.ru = cat(base.ru, ru)
+        self.offset = float(base.offset) + float(sum(np.sum(d.best_offset()[trivial[f]]) for f, d in enumerate(fams)))
+        self.split = None
+        if split:
+            A, c, lb, ub = self._split(problem, A, c, lb, ub)
+        if drop_redundant:
+            A = self._drop_redundant(A, lb, ub, m0)
+        n_all, m_all = A.shape[1], A.shape[0]
+        h = _new_highs()
+        h.setOptionValue("output_flag", False)
+        h.setOptionValue("threads", int(options.threads))
+        h.setOptionValue("random_seed", int(options.random_seed))
+        h.setOptionValue("presolve", "off")             # the LP is changed and re-solved, never rebuilt
+        h.setOptionValue("simplex_strategy", 1)        # dual simplex: every node changes bounds only
+        # Devex weights and row-switch pricing instead of the defaults (dual steepest edge, row/column
+        # switch) for a dual simplex from a warm basis; benchmarks/bench_milp.py times the search
+        h.setOptionValue("simplex_dual_edge_weight_strategy", 1)
+        h.setOptionValue("simplex_price_strategy", 2)
+        if self.integer:          # node problems with integer columns: their values are used as bounds
+            h.setOptionValue("mip_rel_gap", 0.0)
+            h.setOptionValue("mip_abs_gap", 0.0)
+        integ = np.zeros(n_all, dtype=np.int32)
+        integ[: self.n] = base.integer
+        st = h.passModel(n_all, m_all, int(A.nnz), int(highspy.MatrixFormat.kColwise), int(highspy.ObjSense.kMinimize),
+                         self.offset, c, lb, ub, self.rl, self.ru, A.indptr.astype(np.int32),
+                         A.indices.astype(np.int32), A.data.astype(float), integ)
+        if st == highspy.HighsStatus.kError:
+            raise RuntimeError("HiGHS rejected the node LP")
+        self.h, self.hs = h, highspy
+        self.n_all = n_all
+        self.forced: set = set()
+        self.iterations = 0
+        self.lp_time = 0.0
+
+    def _split(self, problem, A, c, lb, ub):
+        r"""Write each state and input with a 1-norm slack as :math:`z = z_f + p - q`, :math:`w = p + q`.
+
+        ``p, q >= 0`` take the columns of ``z`` and ``w``; the two rows :math:`\pm(z - z_f) \le w`
+        become :math:`-2q \le 0, -2p \le 0` (dropped as redundant), so the LP loses two rows
+        per slack.  With positive weights an optimum has :math:`pq = 0` and the same cost
+        (eq. 4.8.30 as a variable split); ``p, q`` get bounds that keep :math:`z` exactly in
+        its interval.
+        """
+        if problem.w is None:
+            return A, c, lb, ub
+        lay = problem.layout
+        sc = np.concatenate([lay.s[:, 1:].ravel(), lay.u.ravel()])
+        wc = np.concatenate([problem.w.ravel(), problem.v.ravel()])
+        target = np.concatenate([np.broadcast_to(problem.s_final[:, None, :], lay.s[:, 1:].shape).ravel(),
+                                 np.zeros(lay.u.size)])
+        Ac = A.tocsc()
+        if not (np.all(np.diff(Ac.indptr)[wc] == 2) and np.all(c[sc] == 0) and np.all(c[wc] >= 0)):
+            return A, c, lb, ub
+        n = A.shape[1]
+        rows = np.concatenate([np.arange(n), sc, wc])
+        cols = np.concatenate([np.arange(n), wc, sc])
+        vals = np.concatenate([np.ones(n), -np.ones(sc.size), np.ones(wc.size)])
+        T = sp.csc_matrix((vals, (rows, cols)), shape=(n, n))     # x_old = T x_new + t0 (p in z's column, q in w's)
+        t0 = np.zeros(n)
+        t0[sc] = target
+        shift = A @ t0
+        A2 = (A @ T).tocsc()
+        c2 = T.T @ c
+        zlo, zhi = lb[sc].copy(), ub[sc].copy()
+        self.split = (sc, wc, target, T, t0, zlo, zhi)
+        lb2, ub2 = lb.copy(), ub.copy()
+        self._pair_bounds(lb2, ub2, np.arange(sc.size))
+        self.rl, self.ru = self.rl - shift, self.ru - shift
+        for f in range(len(self.rhs)):
+            row = self.row_of[f]
+            ok = row >= 0
+            r2 = np.array(self.rhs[f], dtype=float)
+            r2[ok] = r2[ok] - shift[row[ok]]
+            self.rhs[f] = r2
+        return A2, c2, lb2, ub2
+
+    def _pair_bounds(self, lb2, ub2, k) -> None:
+        """Bounds of the split columns ``p, q`` of slack pairs ``k`` that keep :math:`z` in its interval."""
+        sc, wc, target, _, _, zlo, zhi = self.split
+        lb2[sc[k]] = np.maximum(zlo[k] - target[k], 0.0)
+        ub2[sc[k]] = np.maximum(zhi[k] - target[k], 0.0)
+        lb2[wc[k]] = np.maximum(target[k] - zhi[k], 0.0)
+        ub2[wc[k]] = np.maximum(target[k] - zlo[k], 0.0)
+
+    def _drop_redundant(self, A, lb, ub, m0: int):
+        """Remove base rows that hold for every point within the column bounds (exact)."""
+        Ar = A.tocsr()[:m0]
+        pos, neg = Ar.maximum(0), Ar.minimum(0)
+        with np.errstate(invalid="ignore"):
+            hi = pos @ np.where(np.isfinite(ub), ub, 1e300) + neg @ np.where(np.isfinite(lb), lb, -1e300)
+            lo = pos @ np.where(np.isfinite(lb), lb, -1e300) + neg @ np.where(np.isfinite(ub), ub, 1e300)
+        red = (hi <= self.ru[:m0] + 1e-9 * np.maximum(1.0, np.abs(self.ru[:m0]))) & \
+              (lo >= self.rl[:m0] - 1e-9 * np.maximum(1.0, np.abs(self.rl[:m0])))
+        red &= np.abs(hi) < 1e299
+        red &= np.abs(lo) < 1e299
+        red |= ~np.isfinite(self.rl[:m0]) & ~np.isfinite(self.ru[:m0])
+        keep = np.concatenate([~red, np.ones(A.shape[0] - m0, bool)])
+        self.rl, self.ru = self.rl[keep], self.ru[keep]
+        nd = int(np.count_nonzero(red))
+        for f in range(len(self.row_of)):
+            r = self.row_of[f]
+            self.row_of[f] = np.where(r >= 0, r - nd, -1)
+        self.dropped = nd
+        return A.tocsr()[keep].tocsc()
+
+    def _set(self, items, on: bool) -> None:
+        """Force (``on``) or release the alternatives ``items`` ((family, group, alternative) triples)."""
+        if not items:
+            return
+        rows, hi, scols, slo, shi = [], [], [], [], []
+        for (f, g, k) in items:
+            rows.append(self.row_of[f][g, k])
+            hi.append(self.rhs[f][g, k] if on else np.inf)
+            if self.best[f].shape[1]:
+                for s, col in enumerate(self.col_of[f][g]):
+                    scols.append(col)
+                    slo.append(0.0 if on else self.best[f][g, s])
+                    shi.append(1.0 if on else self.best[f][g, s])
+        r = np.asarray(rows, dtype=np.int32)
+        self.h.changeRowsBounds(r.size, r, np.full(r.size, -np.inf), np.asarray(hi, dtype=float))
+        if scols:
+            cc = np.asarray(scols, dtype=np.int32)
+            self.h.changeColsBounds(cc.size, cc, np.asarray(slo, dtype=float), np.asarray(shi, dtype=float))
+
+    def set_col_upper(self, col: int, value: float) -> None:
+        """Tighten the upper bound of a base column [its units]."""
+        if self.split is not None and np.any(self.split[0] == col):
+            sc, wc = self.split[0], self.split[1]
+            k = np.flatnonzero(sc == col)
+            self.split[6][k] = np.minimum(self.split[6][k], value)
+            lb2, ub2 = np.zeros(self.n_all), np.zeros(self.n_all)
+            self._pair_bounds(lb2, ub2, k)
+            idx = np.concatenate([sc[k], wc[k]]).astype(np.int32)
+            self.h.changeColsBounds(idx.size, idx, lb2[idx], ub2[idx])
+            return
+        lp = self.h.getLp()
+        lo = float(lp.col_lower_[col])
+        self.h.changeColsBounds(1, np.array([col], dtype=np.int32), np.array([lo]), np.array([value], dtype=float))
+
+    def solve(self, forced: tuple, time_limit: float, basis=None) -> tuple[float, float, np.ndarray | None]:
+        """Proven value, cost of the solution and base-column solution of a node.
+
+        The value is the LP's optimal value (``inf``: infeasible, ``nan``: no answer); with
+        integer columns the node problem is solved to a zero gap and the value is HiGHS'
+        dual bound (at most the cost of the solution)."""
+        new = set(forced)
+        self._set(self.forced - new, False)
+        self._set(new - self.forced, True)
+        self.forced = new
+        h, K = self.h, self.hs.HighsModelStatus
+        h.setOptionValue("time_limit", float(max(time_limit, 1e-3)) if np.isfinite(time_limit) else np.inf)
+        if basis is not None:
+            h.setBasis(basis)
+        t = time.perf_counter()
+        h.run()
+        ms = h.getModelStatus()
+        if ms not in (K.kOptimal, K.kInfeasible) and not self.integer:   # numerical trouble: once more from scratch
+            h.clearSolver()
+            h.run()
+            ms = h.getModelStatus()
+        self.lp_time += time.perf_counter() - t
+        info = h.getInfo()
+        self.iterations += max(int(info.simplex_iteration_count), 0)
+        if ms == K.kInfeasible:
+            return np.inf, np.inf, None
+        if ms != K.kOptimal:
+            return np.nan, np.nan, None
+        x = np.asarray(h.getSolution().col_value, dtype=float)
+        if self.split is not None:
+            x = self.split[3] @ x + self.split[4]
+        cost = float(info.objective_function_value)
+        value = cost
+        if self.integer:
+            db = float(info.mip_dual_bound)
+            value = min(cost, db) if not np.isnan(db) else -np.inf
+        return value, cost, x[: self.n]
+
+    def basis(self):
+        """The HiGHS basis of the last node solved (to restart a child's dual simplex from it)."""
+        return self.h.getBasis()
+

@@ -1,0 +1,115 @@
+r"""Node bound propagation of the disjunctive branch and bound.
+
+A forced single-coordinate row (a wall of a box) bounds the vehicle's position at every
+other step through the reachable velocities (eq. 4.2.2), so alternatives that cannot hold
+within those bounds are not branched on (:class:`Propagator`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["Propagator"]
+
+
+class Propagator:
+    r"""Position bounds implied by forced single-coordinate rows, carried along each vehicle's path.
+
+    With :math:`x_{j} - x_{i} = \Delta t \sum_{k=i}^{j-1} (v_k + v_{k+1})/2` (eq. 4.2.2) and
+    the reachable velocity bounds :math:`v_k \in [\underline v_k, \overline v_k]`, a forced
+    row :math:`x_i \le \beta` gives :math:`x_j \le \beta + D^+_{ij}` at every other step, and
+    likewise for lower bounds.  An alternative whose row cannot hold within these bounds
+    is impossible at the node, a group with no possible alternative makes the node
+    infeasible and a group with one is forced without branching — all without an LP.
+
+    Parameters
+    ----------
+    problem : TrajectoryProblem
+    fams : list of Disjunction
+        The problem's disjunctions; single-coordinate rows of hard ones are propagated.
+    lb, ub : ndarray
+        Column bounds of the base model (the arrays themselves, not copies: a bound
+        tightened in them is seen by :meth:`root` and :meth:`possible`) [m, m/s].
+
+    Notes
+    -----
+    A node's position bounds are two arrays ``plo, phi`` of shape (NV, N+1, 2) [m].
+    """
+
+    def __init__(self, problem, fams, lb: np.ndarray, ub: np.ndarray) -> None:
+        from .constraints import reach_bounds
+
+        lay = problem.layout
+        self.lb, self.ub = lb, ub
+        self.pcols = lay.s[..., :2]                               # (NV, N+1, 2)
+        rlb, rub = reach_bounds(problem.s0, problem.N, problem.dt, problem.v_max, problem.a_max,
+                                n_speed=problem.n_speed, n_accel=problem.n_accel)
+        vlo = np.maximum(rlb[..., 2:], lb[lay.s[..., 2:]])
+        vhi = np.minimum(rub[..., 2:], ub[lay.s[..., 2:]])
+        dt = problem.dt
+        zero = np.zeros((lay.NV, 1, 2))
+        self.Plo = np.concatenate([zero, np.cumsum(0.5 * dt * (vlo[:, :-1] + vlo[:, 1:]), axis=1)], axis=1)
+        self.Phi = np.concatenate([zero, np.cumsum(0.5 * dt * (vhi[:, :-1] + vhi[:, 1:]), axis=1)], axis=1)
+        n = int(lb.size)
+        where = np.full((n, 3), -1, dtype=np.int64)
+        p, i, c = np.meshgrid(np.arange(lay.NV), np.arange(lay.N + 1), np.arange(2), indexing="ij")
+        where[self.pcols.ravel()] = np.column_stack([p.ravel(), i.ravel(), c.ravel()])
+        self.rows = []                                           # per family: (p, i, c, upper, value) or None
+        for d in fams:
+            if d.m_slot is not None or d.cols.shape[2] != 1:
+                self.rows.append(None)
+                continue
+            col, a = d.cols[..., 0], d.vals[..., 0]
+            w = where[col]
+            ok = (w[..., 0] >= 0) & (a != 0)
+            val = np.where(ok, d.rhs / np.where(a == 0, 1.0, a), np.nan)
+            self.rows.append((w[..., 0], w[..., 1], w[..., 2], a > 0, val, ok))
+        self.fams = fams
+        self.steps = np.arange(lay.N + 1)
+
+    def root(self) -> tuple[np.ndarray, np.ndarray]:
+        """Position bounds ``plo, phi`` of the root node: the column bounds [m]."""
+        return self.lb[self.pcols].copy(), self.ub[self.pcols].copy()
+
+    def tighten(self, plo: np.ndarray, phi: np.ndarray, items) -> None:
+        """Tighten ``plo, phi`` (NV, N+1, 2) in place by the forced alternatives ``items``."""
+        for (f, g, k) in items:
+            r = self.rows[f]
+            if r is None or not r[5][g, k]:
+                continue
+            p, i, c, upper, val = r[0][g, k], r[1][g, k], r[2][g, k], r[3][g, k], r[4][g, k]
+            if upper:
+                self._carry_upper(phi, p, i, c, val)
+            else:
+                self._carry_lower(plo, p, i, c, val)
+
+    def carry_column_upper(self, phi: np.ndarray, col: int, value: float) -> None:
+        """Tighten ``phi`` in place by the upper bound ``value`` of base column ``col`` [m].
+
+        A column that is no position coordinate bounds nothing here."""
+        at = self.pcols == col
+        if at.any():
+            p, i, c = (int(v[0]) for v in np.nonzero(at))
+            self._carry_upper(phi, p, i, c, value)
+
+    def _carry_upper(self, phi: np.ndarray, p, i, c, value) -> None:
+        """``x_i <= value`` of vehicle ``p``, coordinate ``c``, carried to every step: ``x_j <= value + D+_ij``."""
+        Plo, Phi = self.Plo[p, :, c], self.Phi[p, :, c]
+        phi[p, :, c] = np.minimum(phi[p, :, c], value + np.where(self.steps >= i, Phi - Phi[i], Plo - Plo[i]))
+
+    def _carry_lower(self, plo: np.ndarray, p, i, c, value) -> None:
+        """``x_i >= value`` carried to every step: ``x_j >= value + D-_ij``."""
+        Plo, Phi = self.Plo[p, :, c], self.Phi[p, :, c]
+        plo[p, :, c] = np.maximum(plo[p, :, c], value + np.where(self.steps >= i, Plo - Plo[i], Phi - Phi[i]))
+
+    def possible(self, plo: np.ndarray, phi: np.ndarray) -> list[np.ndarray]:
+        """Per family, (G, K): alternatives whose row can hold within the node's bounds."""
+        lb, ub = self.lb.copy(), self.ub.copy()
+        lb[self.pcols], ub[self.pcols] = plo, phi
+        out = []
+        for d in self.fams:
+            lo, _ = d.row_range(lb, ub)
+            lo = lo + (np.minimum(d.m_coef, 0.0) if d.m_slot is not None else 0.0)
+            out.append(lo - d.rhs <= 1e-9)
+        return out
+
