@@ -6,7 +6,8 @@ N = 155 (thesis 652 s, goal < 10 s), solved in the same run by
 * the disjunctive branch and bound with HiGHS LPs (the library's default): one persistent
   node LP (1-norm variable split, redundant rows dropped, parent basis, Devex pricing),
   node bound propagation and the mirror-symmetry bound,
-* the first version of that branch and bound (every node LP rebuilt and solved from scratch),
+* the first version of that branch and bound (every node LP rebuilt and solved from scratch;
+  ``_disjunctive_rebuild.py``),
 * HiGHS' MILP solver on the big-M model with per-row constants and reachable-state bounds,
 * HiGHS' MILP solver on the thesis' formulation: free states, one constant Omega = 8e5,
 
@@ -32,15 +33,17 @@ import numpy as np
 
 from uavtraj.milp import SolverOptions, TrajectoryProblem, example_1, example_2
 from uavtraj.milp import constraints as C
-from uavtraj.milp.disjunctive import solve_disjunctive
 from uavtraj.milp.fixed import threat_rects
 from uavtraj.milp.rhc import NODE_BUDGET, RhcConfig, _initial_state, plan_receding
+
+from _disjunctive_rebuild import solve_rebuild  # the baseline beside this script
 
 THESIS = {(1, 130): 72.468, (3, 155): 652.234, (1, 120): 35.516}
 
 
 def solve_example_1(boxes: int, N: int, method: str, bigm, limit: float):
-    """Solve Example 1; ``method`` ``"disjunctive-rebuild"`` is the first disjunctive version.
+    """Solve Example 1; ``method`` ``"disjunctive-rebuild"`` is the first disjunctive version
+    (``_disjunctive_rebuild.py``).
 
     Returns ``(solution, wall time [s], LPs or None)``."""
     sc = example_1(boxes)
@@ -51,7 +54,7 @@ def solve_example_1(boxes: int, N: int, method: str, bigm, limit: float):
     pb.add(C.boxes(pb.layout, 1000.0 * threat_rects(sc)))
     t0 = time.perf_counter()
     if method == "disjunctive-rebuild":
-        o = solve_disjunctive(pb, SolverOptions(time_limit=limit), persistent=False)
+        o = solve_rebuild(pb, SolverOptions(time_limit=limit))
         sol = SimpleNamespace(status=o.status, objective=o.objective, bound=o.bound, gap=o.gap, nodes=o.nodes,
                               rounds=o.lps, message=o.message)
     else:

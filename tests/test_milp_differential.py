@@ -17,7 +17,7 @@ certificate claims:
   group of every hard disjunction.
 
 Both the default search (one persistent LP) and the first version (every node problem
-rebuilt) are checked; requested gaps are 0, 1e-3, 0.02, 0.05, 0.1 and 0.3.  The slack of a
+rebuilt, ``benchmarks/_disjunctive_rebuild.py``) are checked; requested gaps are 0, 1e-3, 0.02, 0.05, 0.1 and 0.3.  The slack of a
 comparison is ``NUM = 1e-6 |optimum| + 1e-6`` (cost units): what the solvers' tolerances
 (primal feasibility 1e-7 in the search's LPs, 1e-9 in the oracle) can move these costs of
 1e2-1e5 is far less (the oracle's optimum moves by less than 1e-12 of its value between
@@ -33,6 +33,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from benchmarks._disjunctive_rebuild import solve_rebuild
 from uavtraj.milp import SolverOptions, TrajectoryProblem
 from uavtraj.milp import constraints as C
 from uavtraj.milp.disjunctive import mirror, solve_disjunctive
@@ -89,7 +90,7 @@ def _check(pb: TrajectoryProblem, gap: float, persistent: bool) -> str:
     if pb.infeasible_bounds:        # TrajectoryProblem.solve answers these without a search
         assert ref_status == "infeasible"
         return "infeasible"
-    out = solve_disjunctive(pb, opts, persistent=persistent)
+    out = solve_disjunctive(pb, opts) if persistent else solve_rebuild(pb, opts)
     if out.status == "node_limit":  # stopped by the node limit: the bound must still be true
         assert out.nodes >= NODE_LIMIT[persistent] and out.bound <= opt + NUM_REL * abs(opt) + NUM_ABS, (out.bound, opt)
         if out.x is None:

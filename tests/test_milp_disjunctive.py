@@ -1,7 +1,8 @@
 """The disjunctive branch and bound (the default fixed-horizon method) against HiGHS' MILP on the plain big-M model.
 
-Every exact device of :mod:`uavtraj.milp.disjunctive` — the persistent node LP, the
-1-norm variable split with redundant rows dropped, node bound propagation and the
+Every exact device of :mod:`uavtraj.milp.disjunctive` — the persistent node LP (against the
+first version, ``benchmarks/_disjunctive_rebuild.py``, which rebuilds every node problem),
+the 1-norm variable split with redundant rows dropped, node bound propagation and the
 mirror-symmetry bound — must leave the optimal cost unchanged.  The second method is
 independent of all of them: HiGHS' own branch and bound on the thesis' formulation (free
 states, one big-M constant for every row, eq. 4.3.5).
@@ -12,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from benchmarks._disjunctive_rebuild import solve_rebuild
 from uavtraj.milp import SolverOptions, TrajectoryProblem, example_1
 from uavtraj.milp import constraints as C
 from uavtraj.milp.disjunctive import mirror, solve_disjunctive
@@ -57,9 +59,10 @@ def test_default_equals_highs_on_the_plain_big_m_model(boxes, N):
                                 dict(plunge=25), dict(branching="fewest"), dict(eager=False),
                                 dict(persistent=False)])
 def test_each_exact_device_leaves_the_optimum_unchanged(kw):
+    """``persistent=False``: the first version (every node problem rebuilt), without any device."""
     pb, R = _example_1(1, 40, 2.0)
     ref = solve_disjunctive(pb, OPT)
-    out = solve_disjunctive(pb, OPT, **kw)
+    out = solve_rebuild(pb, OPT) if kw == dict(persistent=False) else solve_disjunctive(pb, OPT, **kw)
     assert ref.status == out.status == "optimal"
     assert out.objective == pytest.approx(ref.objective, rel=REL)
     assert _outside(out.x[pb.layout.s[0, 1:]], R)
@@ -88,7 +91,7 @@ def test_asymmetric_problem_still_matches_highs():
 
 # -- the certificate ---------------------------------------------------------------------
 def test_a_gap_reports_the_bound_of_the_nodes_it_closed():
-    """Example 1, three boxes, 78 steps of 2 s at mip_rel_gap = 0.02 (the case of the issue at N = 155, smaller).
+    """Example 1, three boxes, 78 steps of 2 s at mip_rel_gap = 0.02 (the three-box case of N = 155, smaller).
 
     Nodes closed by the gap hold the bound: it is below the optimum (the same call at a gap of
     1e-7), and the reported gap, computed from it, covers the incumbent's excess."""
@@ -114,8 +117,8 @@ def test_highs_node_limit_is_its_own_status_and_a_clock_is_optional():
 
 def test_the_first_version_reports_the_bound_of_the_nodes_it_closed():
     pb, _ = _example_1(1, 40, 2.0)
-    ref = solve_disjunctive(pb, SolverOptions(time_limit=300.0, mip_rel_gap=1e-7), persistent=False)
-    out = solve_disjunctive(pb, SolverOptions(time_limit=300.0, mip_rel_gap=0.02), persistent=False)
+    ref = solve_rebuild(pb, SolverOptions(time_limit=300.0, mip_rel_gap=1e-7))
+    out = solve_rebuild(pb, SolverOptions(time_limit=300.0, mip_rel_gap=0.02))
     assert ref.status == out.status == "optimal"
     assert out.bound < out.objective and out.bound <= ref.objective * (1 + 1e-9)
     assert (out.objective - ref.objective) / out.objective <= out.gap + 1e-9
@@ -125,7 +128,7 @@ def test_the_first_version_reports_the_bound_of_the_nodes_it_closed():
 def test_a_node_limit_reports_node_limit_with_a_true_bound(persistent):
     pb, _ = _example_1(3, 40, 2.0)
     ref = solve_disjunctive(pb, SolverOptions(time_limit=300.0, mip_rel_gap=1e-7))
-    out = solve_disjunctive(pb, SolverOptions(time_limit=300.0, node_limit=3), persistent=persistent)
+    out = (solve_disjunctive if persistent else solve_rebuild)(pb, SolverOptions(time_limit=300.0, node_limit=3))
     assert out.status == "node_limit" and out.nodes >= 3
     assert out.bound <= ref.objective * (1 + 1e-9)
     if out.x is not None:
@@ -162,8 +165,8 @@ def test_nodes_closed_by_the_gap_are_opened_again_when_the_incumbent_no_longer_c
 # -- the mirror symmetry -------------------------------------------------------------------
 @pytest.mark.parametrize("shift", [1e-5, 1e-3])
 def test_mirror_is_not_found_across_a_tiny_asymmetry(shift):
-    """A box moved by 10 um or 1 mm off the axis is not symmetric (random projections rounded to
-    8 decimals, with a tolerance of 1e-7 x 28 km, took the millimetre for a symmetry)."""
+    """A box moved by 10 um or 1 mm off the axis is not symmetric (a tolerance of 1e-7 x 28 km
+    would take the millimetre for a symmetry)."""
     assert mirror(_example_1(3, 20, 2.0, shift_y=shift)[0]) is None
 
 
@@ -210,8 +213,9 @@ def test_highs_instances_print_nothing_and_use_the_public_api():
     assert r.returncode == 0, r.stderr
     assert r.stdout == ""
     import uavtraj.milp._highs as hm
+    import uavtraj.milp._node_lp as nm
     import uavtraj.milp.disjunctive as dm
 
-    for mod in (hm, dm):
+    for mod in (hm, nm, dm):
         src = open(mod.__file__, encoding="utf-8").read()
         assert "_core" not in src and "_Highs" not in src

@@ -242,6 +242,220 @@ def _loop_erase(start: int, arcs: list[int], head: np.ndarray) -> tuple[list[int
 
 
 # -- the solver --------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class _Instance:
+    """A checked LCLR instance on index arrays, vertex weights folded into the arcs entering each vertex.
+
+    ``r0, l0`` are the source's own weights (the start label); ``slack`` is the length bound
+    the pruning compares against (see :func:`_instance`)."""
+
+    n: int
+    tail: np.ndarray
+    head: np.ndarray
+    r: np.ndarray
+    l: np.ndarray
+    s: int
+    t: int
+    r0: float
+    l0: float
+    bound: float
+    slack: float
+
+
+def _instance(n, tail, head, risk, length, source, target, length_bound, node_risk, node_length) -> _Instance:
+    """Check the arguments of :func:`lclr_arrays` (each error names its argument) and fold the vertex weights."""
+    n = _count(n, "n", low=1, high=10**9)
+    tail, head = _indices(tail, "tail", n), _indices(head, "head", n)
+    if tail.shape != head.shape:
+        raise ScenarioError(f"tail and head must have the same length, got {len(tail)} and {len(head)}", "head")
+    m = len(tail)
+    r = _finite_array(risk, "risk", low=0.0, allow_inf=True, limit=np.inf).reshape(-1).copy()
+    l = _finite_array(length, "length", low=0.0).reshape(-1).copy()
+    nr = np.zeros(n) if node_risk is None else _finite_array(node_risk, "node_risk", low=0.0, limit=np.inf).reshape(-1)
+    nl = np.zeros(n) if node_length is None else _finite_array(node_length, "node_length", low=0.0).reshape(-1)
+    for name, arr, size in (("risk", r, m), ("length", l, m), ("node_risk", nr, n), ("node_length", nl, n)):
+        if len(arr) != size:
+            raise ScenarioError(f"must have {size} entries, got {len(arr)}", name)
+    s = _count(source, "source", high=n - 1)
+    t = _count(target, "target", high=n - 1)
+    bound = _length_bound(length_bound)
+    # Pruning compares lower bounds summed along *other* paths (the trees), whose rounding
+    # differs from a label's own sum by a few ulps: prune against a slightly larger bound
+    # and decide feasibility on the label's (path-order) sum itself, exactly.
+    slack = bound + 1e-9 * abs(bound) if np.isfinite(bound) else bound
+    # vertex weights onto the arcs entering each vertex; the source's is the start label
+    return _Instance(n, tail, head, r + nr[head], l + nl[head], s, t, float(nr[s]), float(nl[s]), bound, slack)
+
+
+@dataclass
+class _Reduction:
+    """What the preprocessing (steps 4-11) leaves for the label setting.
+
+    Attributes
+    ----------
+    alive : ndarray of bool (m,)
+        Arcs not eliminated.
+    Lt, Rt : ndarray (n,)
+        Least length and least risk from each node to the target (zeros without preprocessing).
+    M : float
+        Risk of the incumbent (``inf``: none).
+    best_arcs : list of int or None
+        Arcs of the incumbent path.
+    least_risk : list of int or None
+        Arcs of the least-risk path when it meets the bound (step 5): the answer.
+    """
+
+    alive: np.ndarray
+    Lt: np.ndarray
+    Rt: np.ndarray
+    M: float = np.inf
+    best_arcs: list[int] | None = None
+    least_risk: list[int] | None = None
+
+
+def _reduce(g: _Instance, res: LCLRResult, alive: np.ndarray, *, prune_risk: bool, front: bool,
+            names: tuple) -> _Reduction:
+    """Steps 4-11: shortest-path trees, the incumbent, eliminations, until the graph no longer changes.
+
+    Counts the rounds in ``res.rounds``; ``names`` are the source and target as given (for
+    the messages).
+
+    Raises
+    ------
+    InfeasibleError
+        No path, or the shortest one over the bound.
+    """
+    red = _Reduction(alive, np.zeros(g.n), np.zeros(g.n))
+    tail, head, r, l, r0, l0 = g.tail, g.head, g.r, g.l, g.r0, g.l0
+    while True:
+        res.rounds += 1
+        tr = _Trees(g.n, tail, head, r, l, red.alive, g.s, g.t)
+        if not l0 + tr.Ls[g.t] <= g.slack:
+            if res.rounds > 1:  # the reduced graph holds no better path: keep the incumbent
+                red.alive[:] = False
+                return red
+            if not np.isfinite(tr.Ls[g.t]):
+                raise InfeasibleError(f"no path from {names[0]} to {names[1]}")
+            raise InfeasibleError(f"the shortest path has length {l0 + tr.Ls[g.t]:.6g} > bound {g.bound:.6g}")
+        if res.rounds == 1:  # step 4: the least-length path is the first incumbent
+            arcs = tr.path_arcs(tr.pred_ls, tr.arc_ls, g.t)[::-1]
+            if prune_risk and _sum(l, arcs, l0) <= g.bound:
+                red.best_arcs, red.M = arcs, _sum(r, arcs, r0)
+        if res.rounds == 1 and not front:  # step 5: the least-risk path meets the bound
+            arcs = tr.path_arcs(tr.pred_rs, tr.arc_rs, g.t)[::-1]
+            if _sum(l, arcs, l0) <= g.bound:
+                red.least_risk = arcs
+                return red
+        red.Lt, red.Rt = tr.Lt, tr.Rt
+        if prune_risk:
+            _improve_incumbent(g, tr, red)
+        new_alive = red.alive & ~_eliminated(g, tr, red.M)
+        if new_alive.sum() == red.alive.sum():
+            return red  # step 11: the graph no longer changes
+        red.alive = new_alive
+        if not red.alive.any():
+            return red
+
+
+def _improve_incumbent(g: _Instance, tr: _Trees, red: _Reduction) -> None:
+    """Step 10, second half: the best least-risk completion through an arc that meets the bound, loops erased."""
+    tail, head, r, l = g.tail, g.head, g.r, g.l
+    cand = red.alive & (g.l0 + tr.LRs[tail] + l + tr.LRt[head] <= g.slack)
+    if not cand.any():
+        return
+    val = np.where(cand, g.r0 + tr.Rs[tail] + r + tr.Rt[head], np.inf)
+    k = int(np.argmin(val))
+    if not val[k] < red.M:
+        return
+    walk = (tr.path_arcs(tr.pred_rs, tr.arc_rs, int(tail[k]))[::-1] + [k]
+            + tr.path_arcs(tr.succ_rt, tr.arc_rt, int(head[k])))
+    _, kept = _loop_erase(g.s, walk, head)
+    rk = _sum(r, kept, g.r0)
+    if rk < red.M and _sum(l, kept, g.l0) <= g.bound:
+        red.M, red.best_arcs = rk, kept
+
+
+def _eliminated(g: _Instance, tr: _Trees, M: float) -> np.ndarray:
+    """Steps 9-10: the arcs that cannot be on a path within the bound and below the incumbent risk ``M``."""
+    tail, head, r, l, r0, l0 = g.tail, g.head, g.r, g.l, g.r0, g.l0
+    Ls, Rs, Lt, Rt = tr.Ls, tr.Rs, tr.Lt, tr.Rt
+    with np.errstate(invalid="ignore"):
+        bad_node = (l0 + Ls + Lt > g.slack) | (r0 + Rs + Rt >= M)
+    bad_node[[g.s, g.t]] = False
+    with np.errstate(invalid="ignore"):
+        bad_arc = (l0 + Ls[tail] + l + Lt[head] > g.slack) | (r0 + Rs[tail] + r + Rt[head] >= M)
+    return bad_arc | bad_node[tail] | bad_node[head]
+
+
+@dataclass
+class _Labels:
+    """The labels of a label-setting run: each label's parent and the arc that created it (label 0: the source)."""
+
+    parent: list[int]
+    arc: list[int]
+    best: int = -1                                   # the last efficient label at the target (-1: none)
+    front: list[tuple[float, float, int]] = field(default_factory=list)
+    created: int = 1
+    permanent: int = 0
+
+    def arcs_of(self, lid: int) -> list[int]:
+        """Arcs of the path of label ``lid``, from the source."""
+        out = []
+        while lid > 0:
+            out.append(self.arc[lid])
+            lid = self.parent[lid]
+        return out[::-1]
+
+
+def _adjacency(g: _Instance, alive: np.ndarray) -> list[list[tuple]]:
+    """Per node, its live out-arcs as ``(head, risk, length, arc)`` in arc order."""
+    a = np.flatnonzero(alive)
+    order = a[np.argsort(g.tail[a], kind="stable")]
+    starts = np.searchsorted(g.tail[order], np.arange(g.n + 1))
+    return [list(zip(g.head[order[starts[i]:starts[i + 1]]].tolist(), g.r[order[starts[i]:starts[i + 1]]].tolist(),
+                     g.l[order[starts[i]:starts[i + 1]]].tolist(), order[starts[i]:starts[i + 1]].tolist()))
+            for i in range(g.n)]
+
+
+def _label_setting(g: _Instance, red: _Reduction, prune_risk: bool) -> _Labels:
+    """Steps 12-16: labels (length, risk) made permanent in order of increasing length."""
+    adj = _adjacency(g, red.alive)
+    Lt_l, Rt_l = red.Lt.tolist(), red.Rt.tolist()
+    t, bound, slack, M = g.t, g.bound, g.slack, red.M
+    best_r = [np.inf] * g.n
+    lab = _Labels(parent=[-1], arc=[-1])
+    heap = [(g.l0, g.r0, g.s, 0)]
+    push, pop = heapq.heappush, heapq.heappop
+    while heap:
+        L, R, i, lid = pop(heap)
+        if R >= best_r[i]:
+            continue  # dominated by a permanent label of no greater length
+        previous = best_r[i]
+        best_r[i] = R
+        lab.permanent += 1
+        if i == t:  # an efficient path to t: strictly less risky than every earlier one
+            if L > bound:
+                best_r[i] = previous
+                continue  # within the pruning slack but over the bound
+            if prune_risk:
+                M = R
+            lab.best = lid
+            lab.front.append((L, R, lid))
+            continue
+        for j, rij, lij, arc in adj[i]:
+            L2 = L + lij
+            if L2 + Lt_l[j] > slack:
+                continue
+            R2 = R + rij
+            if R2 >= best_r[j] or R2 + Rt_l[j] >= M:
+                continue
+            lab.parent.append(lid)
+            lab.arc.append(arc)
+            push(heap, (L2, R2, j, lab.created))
+            lab.created += 1
+    return lab
+
+
 def lclr_arrays(n: int, tail: Any, head: Any, risk: Any, length: Any, source: int, target: int,
                 length_bound: float, *, node_risk: Any = None, node_length: Any = None,
                 preprocess: bool = True, prune_risk: bool = True, front: bool = False) -> LCLRResult:
@@ -276,153 +490,36 @@ def lclr_arrays(n: int, tail: Any, head: Any, risk: Any, length: Any, source: in
         No path, or no path within the bound.
     """
     t0 = time.perf_counter()
-    n = _count(n, "n", low=1, high=10**9)
-    tail, head = _indices(tail, "tail", n), _indices(head, "head", n)
-    if tail.shape != head.shape:
-        raise ScenarioError(f"tail and head must have the same length, got {len(tail)} and {len(head)}", "head")
-    m = len(tail)
-    r = _finite_array(risk, "risk", low=0.0, allow_inf=True, limit=np.inf).reshape(-1).copy()
-    l = _finite_array(length, "length", low=0.0).reshape(-1).copy()
-    nr = np.zeros(n) if node_risk is None else _finite_array(node_risk, "node_risk", low=0.0, limit=np.inf).reshape(-1)
-    nl = np.zeros(n) if node_length is None else _finite_array(node_length, "node_length", low=0.0).reshape(-1)
-    for name, arr, size in (("risk", r, m), ("length", l, m), ("node_risk", nr, n), ("node_length", nl, n)):
-        if len(arr) != size:
-            raise ScenarioError(f"must have {size} entries, got {len(arr)}", name)
-    s = _count(source, "source", high=n - 1)
-    t = _count(target, "target", high=n - 1)
-    bound = _length_bound(length_bound)
-    # Pruning compares lower bounds summed along *other* paths (the trees), whose rounding
-    # differs from a label's own sum by a few ulps: prune against a slightly larger bound
-    # and decide feasibility on the label's (path-order) sum itself, exactly.
-    slack = bound + 1e-9 * abs(bound) if np.isfinite(bound) else bound
-    # vertex weights onto the arcs entering each vertex; the source's is the start label
-    r = r + nr[head]
-    l = l + nl[head]
-    r0, l0 = float(nr[s]), float(nl[s])
-    alive = np.isfinite(r) & (tail != head)
-    res = LCLRResult(path=[], risk=np.inf, length=np.inf, nodes=(n, n), arcs=(int(alive.sum()), int(alive.sum())))
-    if s == t:
-        if l0 > bound:
-            raise InfeasibleError(f"the source alone has length {l0:g} > bound {bound:g}")
-        res.path, res.risk, res.length, res.solved_by = [s], r0, l0, "least-risk"
+    g = _instance(n, tail, head, risk, length, source, target, length_bound, node_risk, node_length)
+    alive = np.isfinite(g.r) & (g.tail != g.head)
+    res = LCLRResult(path=[], risk=np.inf, length=np.inf, nodes=(g.n, g.n), arcs=(int(alive.sum()), int(alive.sum())))
+    finish = (lambda arcs, how: _finish(res, g.s, arcs, g.head, g.r, g.l, g.r0, g.l0, how))
+    if g.s == g.t:
+        if g.l0 > g.bound:
+            raise InfeasibleError(f"the source alone has length {g.l0:g} > bound {g.bound:g}")
+        res.path, res.risk, res.length, res.solved_by = [g.s], g.r0, g.l0, "least-risk"
         return res
-
-    Lt = np.zeros(n)
-    Rt = np.zeros(n)
-    M = np.inf
-    best_arcs: list[int] | None = None
+    red = _Reduction(alive, np.zeros(g.n), np.zeros(g.n))
     if preprocess:
-        while True:
-            res.rounds += 1
-            tr = _Trees(n, tail, head, r, l, alive, s, t)
-            if not l0 + tr.Ls[t] <= slack:
-                if res.rounds > 1:  # the reduced graph holds no better path: keep the incumbent
-                    alive[:] = False
-                    break
-                if not np.isfinite(tr.Ls[t]):
-                    raise InfeasibleError(f"no path from {source} to {target}")
-                raise InfeasibleError(f"the shortest path has length {l0 + tr.Ls[t]:.6g} > bound {bound:.6g}")
-            if res.rounds == 1:  # step 4: the least-length path is the first incumbent
-                arcs = tr.path_arcs(tr.pred_ls, tr.arc_ls, t)[::-1]
-                if prune_risk and _sum(l, arcs, l0) <= bound:
-                    best_arcs, M = arcs, _sum(r, arcs, r0)
-            if res.rounds == 1 and not front:  # step 5: the least-risk path meets the bound
-                arcs = tr.path_arcs(tr.pred_rs, tr.arc_rs, t)[::-1]
-                if _sum(l, arcs, l0) <= bound:
-                    res.time_preprocess = time.perf_counter() - t0
-                    return _finish(res, s, arcs, head, r, l, r0, l0, "least-risk")
-            Ls, Rs, Lt, Rt = tr.Ls, tr.Rs, tr.Lt, tr.Rt
-            if prune_risk:
-                # step 10, second half: least-risk completions through an arc that meet the bound
-                cand = alive & (l0 + tr.LRs[tail] + l + tr.LRt[head] <= slack)
-                if cand.any():
-                    val = np.where(cand, r0 + Rs[tail] + r + Rt[head], np.inf)
-                    k = int(np.argmin(val))
-                    if val[k] < M:
-                        walk = (tr.path_arcs(tr.pred_rs, tr.arc_rs, int(tail[k]))[::-1] + [k]
-                                + tr.path_arcs(tr.succ_rt, tr.arc_rt, int(head[k])))
-                        _, kept = _loop_erase(s, walk, head)
-                        rk = _sum(r, kept, r0)
-                        if rk < M and _sum(l, kept, l0) <= bound:
-                            M, best_arcs = rk, kept
-            # steps 9-10: eliminate nodes and arcs by the bounds
-            with np.errstate(invalid="ignore"):
-                bad_node = (l0 + Ls + Lt > slack) | (r0 + Rs + Rt >= M)
-            bad_node[[s, t]] = False
-            with np.errstate(invalid="ignore"):
-                bad_arc = (l0 + Ls[tail] + l + Lt[head] > slack) | (r0 + Rs[tail] + r + Rt[head] >= M)
-            bad_arc |= bad_node[tail] | bad_node[head]
-            new_alive = alive & ~bad_arc
-            if new_alive.sum() == alive.sum():
-                break  # step 11: the graph no longer changes
-            alive = new_alive
-            if not alive.any():
-                break
-        res.nodes = (n, int(np.count_nonzero(np.bincount(np.concatenate([tail[alive], head[alive]]), minlength=n))))
-        res.arcs = (res.arcs[0], int(alive.sum()))
+        red = _reduce(g, res, alive, prune_risk=prune_risk, front=front, names=(source, target))
+        if red.least_risk is not None:
+            res.time_preprocess = time.perf_counter() - t0
+            return finish(red.least_risk, "least-risk")
+        live = np.concatenate([g.tail[red.alive], g.head[red.alive]])
+        res.nodes = (g.n, int(np.count_nonzero(np.bincount(live, minlength=g.n))))
+        res.arcs = (res.arcs[0], int(red.alive.sum()))
     t1 = time.perf_counter()
     res.time_preprocess = t1 - t0
-
-    # steps 12-16: label setting in order of increasing length
-    a = np.flatnonzero(alive)
-    order = a[np.argsort(tail[a], kind="stable")]
-    starts = np.searchsorted(tail[order], np.arange(n + 1))
-    adj = [list(zip(head[order[starts[i]:starts[i + 1]]].tolist(), r[order[starts[i]:starts[i + 1]]].tolist(),
-                    l[order[starts[i]:starts[i + 1]]].tolist(), order[starts[i]:starts[i + 1]].tolist()))
-           for i in range(n)]
-    Lt_l, Rt_l = Lt.tolist(), Rt.tolist()
-    best_r = [np.inf] * n
-    lab_parent: list[int] = [-1]
-    lab_arc: list[int] = [-1]
-    heap = [(l0, r0, s, 0)]
-    created, permanent = 1, 0
-    best_label = -1
-    front_labels: list[tuple[float, float, int]] = []
-    push, pop = heapq.heappush, heapq.heappop
-    while heap:
-        L, R, i, lid = pop(heap)
-        if R >= best_r[i]:
-            continue  # dominated by a permanent label of no greater length
-        previous = best_r[i]
-        best_r[i] = R
-        permanent += 1
-        if i == t:  # an efficient path to t: strictly less risky than every earlier one
-            if L > bound:
-                best_r[i] = previous
-                continue  # within the pruning slack but over the bound
-            if prune_risk:
-                M = R
-            best_label = lid
-            front_labels.append((L, R, lid))
-            continue
-        for j, rij, lij, arc in adj[i]:
-            L2 = L + lij
-            if L2 + Lt_l[j] > slack:
-                continue
-            R2 = R + rij
-            if R2 >= best_r[j] or R2 + Rt_l[j] >= M:
-                continue
-            lab_parent.append(lid)
-            lab_arc.append(arc)
-            push(heap, (L2, R2, j, created))
-            created += 1
-    res.labels_created, res.labels_permanent = created, permanent
+    lab = _label_setting(g, red, prune_risk)
+    res.labels_created, res.labels_permanent = lab.created, lab.permanent
     res.time_labels = time.perf_counter() - t1
-
-    def arcs_of(lid: int) -> list[int]:
-        out = []
-        while lid > 0:
-            out.append(lab_arc[lid])
-            lid = lab_parent[lid]
-        return out[::-1]
-
     if front:
-        res.info["front"] = [(L, R, [s] + head[arcs_of(k)].tolist()) for L, R, k in front_labels]
-    if best_label >= 0:
-        return _finish(res, s, arcs_of(best_label), head, r, l, r0, l0, "labels")
-    if best_arcs is not None:
-        return _finish(res, s, best_arcs, head, r, l, r0, l0, "incumbent")
-    raise InfeasibleError(f"no path from {source} to {target} of length <= {bound:g}")
+        res.info["front"] = [(L, R, [g.s] + g.head[lab.arcs_of(k)].tolist()) for L, R, k in lab.front]
+    if lab.best >= 0:
+        return finish(lab.arcs_of(lab.best), "labels")
+    if red.best_arcs is not None:
+        return finish(red.best_arcs, "incumbent")
+    raise InfeasibleError(f"no path from {source} to {target} of length <= {g.bound:g}")
 
 
 def _indices(value: Any, name: str, n: int) -> np.ndarray:
