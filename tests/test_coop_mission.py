@@ -65,6 +65,9 @@ def _with(meta_edit, vehicles_edit=None) -> Scenario:
     (lambda m: m.update(trajectory={"horizon": 2.5}), "meta.coop.trajectory.horizon"),
     (lambda m: m.update(trajectory={"warp": 9}), "meta.coop.trajectory"),
     (lambda m: m.update(sensors={"search": {"p_detect": 0.005}}), "meta.coop.sensors.search.p_detect"),
+    # a value that is no number: named once, not under its table twice
+    (lambda m: m.update(sensors={"search": {"p_detect": "high"}}), "meta.coop.sensors.search.p_detect"),
+    (lambda m: m.update(thresholds={"p_tar": "x"}), "meta.coop.thresholds.p_tar"),
     (lambda m: m.update(trajectory={"min_speed": "fast"}), "meta.coop.trajectory.min_speed"),
     (lambda m: m.update(losses=[{"uav": "UAV9", "time": 3.0}]), "meta.coop.losses[0]"),
     (lambda m: m.update(comm_skips=[{"uav": "*", "from": 30.0, "to": 20.0}]), "meta.coop.comm_skips[0].to"),

@@ -174,6 +174,25 @@ class MissionSpec:
 _TRAJ_KEYS = {f.name for f in fields(TrajectoryConfig)} - {"d_safe"} | {"safety_distance"}
 
 
+#: The table of the mission in a scenario's meta data, as error messages name it.
+_W = "meta.coop"
+_META_KEYS = {"format", "targets", "classes", "thresholds", "sensors", "trajectory", "path", "cell", "prior_target",
+              "prior_threat", "prior_known_threat", "false_threat_range", "t_max", "seed", "unknown_threats",
+              "losses", "comm_skips", "home_radius"}
+
+
+def _default(name: str):
+    """Default of the :class:`MissionSpec` field ``name``."""
+    return MissionSpec.__dataclass_fields__[name].default
+
+
+def _renamed(e: ScenarioError, where: str) -> ScenarioError:
+    """``e`` with its field under ``where``: an error of a constructor given a table's values names
+    the constructor's argument; an error of :func:`_num` names the full field already."""
+    field = e.field if e.field and e.field.startswith(f"{where}.") else f"{where}.{e.field}"
+    return ScenarioError(str(e).split(": ", 1)[-1], field)
+
+
 def _num(d: Mapping, key: str, where: str, default: float, *, lo: float | None = None, hi: float | None = None,
          strict_lo: bool = False) -> float:
     v = d.get(key, default)
@@ -210,35 +229,29 @@ def _sensor(d: Mapping, where: str, default: SensorModel) -> SensorModel:
                            _num(d, "p_false_alarm", where, default.p_false_alarm),
                            _num(d, "radius", where, default.radius))
     except ScenarioError as e:
-        raise ScenarioError(str(e).split(": ", 1)[-1], f"{where}.{e.field}") from None
+        raise _renamed(e, where) from None
 
 
-def mission_from_scenario(scenario: Scenario) -> MissionSpec:
-    """Read and validate the mission of a scenario (see the module docstring for the schema).
-
-    Raises
-    ------
-    ScenarioError
-        Naming the offending field.
-    """
+def _meta(scenario: Scenario) -> Mapping:
+    """The ``meta.coop`` table of ``scenario``, its keys and format checked."""
     if not isinstance(scenario, Scenario):
         raise ScenarioError(f"expected a Scenario, got {type(scenario).__name__}")
     meta = scenario.meta.get("coop")
     if meta is None:
-        raise ScenarioError("the scenario has no cooperative mission: add a [meta.coop] table with targets",
-                            "meta.coop")
+        raise ScenarioError("the scenario has no cooperative mission: add a [meta.coop] table with targets", _W)
     if not isinstance(meta, Mapping):
-        raise ScenarioError("must be a table/object", "meta.coop")
-    W = "meta.coop"
-    _unknown(meta, {"format", "targets", "classes", "thresholds", "sensors", "trajectory", "path", "cell",
-                    "prior_target", "prior_threat", "prior_known_threat", "false_threat_range", "t_max", "seed",
-                    "unknown_threats", "losses", "comm_skips", "home_radius"}, W)
+        raise ScenarioError("must be a table/object", _W)
+    _unknown(meta, _META_KEYS, _W)
     if meta.get("format", FORMAT) != FORMAT:
-        raise ScenarioError(f"unknown format {meta.get('format')!r}; expected {FORMAT!r}", f"{W}.format")
-    # classes
+        raise ScenarioError(f"unknown format {meta.get('format')!r}; expected {FORMAT!r}", f"{_W}.format")
+    return meta
+
+
+def _classes(meta: Mapping) -> dict[str, UAVClass]:
+    """The UAV classes: the defaults, changed or extended by ``meta.coop.classes``."""
     classes = dict(DEFAULT_CLASSES)
-    for name, c in _table(meta, "classes", W).items():
-        where = f"{W}.classes.{name}"
+    for name, c in _table(meta, "classes", _W).items():
+        where = f"{_W}.classes.{name}"
         if not isinstance(c, Mapping):
             raise ScenarioError("must be a table/object", where)
         _unknown(c, {"expertise", "munitions", "p_destroy"}, where)
@@ -255,55 +268,75 @@ def mission_from_scenario(scenario: Scenario) -> MissionSpec:
             raise ScenarioError(f"must be 4 numbers, got {xi!r}", f"{where}.expertise") from None
     if "recognition" in classes and "attack" in classes:
         check_expertise(classes["recognition"], classes["attack"])
-    # thresholds
-    th_d = _table(meta, "thresholds", W)
-    _unknown(th_d, {f.name for f in fields(Thresholds)}, f"{W}.thresholds")
+    return classes
+
+
+def _thresholds(meta: Mapping) -> Thresholds:
+    where = f"{_W}.thresholds"
+    th_d = _table(meta, "thresholds", _W)
+    _unknown(th_d, {f.name for f in fields(Thresholds)}, where)
     try:
-        th = Thresholds(**{k: _num(th_d, k, f"{W}.thresholds", getattr(Thresholds(), k)) for k in th_d})
+        return Thresholds(**{k: _num(th_d, k, where, getattr(Thresholds(), k)) for k in th_d})
     except ScenarioError as e:
-        raise ScenarioError(str(e).split(": ", 1)[-1], f"{W}.thresholds.{e.field}") from None
-    # sensors
-    sd = _table(meta, "sensors", W)
-    _unknown(sd, {"search", "rwr", "task_radius"}, f"{W}.sensors")
-    dflt = MissionSpec.__dataclass_fields__
-    search = _sensor(_table(sd, "search", f"{W}.sensors"), f"{W}.sensors.search", dflt["search"].default)
-    rwr = _sensor(_table(sd, "rwr", f"{W}.sensors"), f"{W}.sensors.rwr", dflt["rwr"].default)
-    task_radius = _num(sd, "task_radius", f"{W}.sensors", dflt["task_radius"].default, lo=0.0, strict_lo=True)
-    # trajectory
-    td = _table(meta, "trajectory", W)
-    _unknown(td, _TRAJ_KEYS, f"{W}.trajectory")
+        raise _renamed(e, where) from None
+
+
+def _sensors(meta: Mapping) -> tuple[SensorModel, SensorModel, float]:
+    """The search sensor, the radar warning receiver and the task radius [km]."""
+    where = f"{_W}.sensors"
+    sd = _table(meta, "sensors", _W)
+    _unknown(sd, {"search", "rwr", "task_radius"}, where)
+    search = _sensor(_table(sd, "search", where), f"{where}.search", _default("search"))
+    rwr = _sensor(_table(sd, "rwr", where), f"{where}.rwr", _default("rwr"))
+    task_radius = _num(sd, "task_radius", where, _default("task_radius"), lo=0.0, strict_lo=True)
+    return search, rwr, task_radius
+
+
+def _trajectory(meta: Mapping) -> TrajectoryConfig:
+    """The trajectory planner's settings, each of the type of its default."""
+    where = f"{_W}.trajectory"
+    td = _table(meta, "trajectory", _W)
+    _unknown(td, _TRAJ_KEYS, where)
     kw: dict[str, Any] = {}
     for k, v in td.items():
         name = "d_safe" if k == "safety_distance" else k
         cur = getattr(TrajectoryConfig(), name)
         if isinstance(cur, str):
             if not isinstance(v, str):
-                raise ScenarioError(f"must be a string, got {v!r}", f"{W}.trajectory.{k}")
+                raise ScenarioError(f"must be a string, got {v!r}", f"{where}.{k}")
             kw[name] = v
         elif isinstance(cur, int) and not isinstance(cur, bool):
             if not isinstance(v, int) or isinstance(v, bool):
-                raise ScenarioError(f"must be an integer, got {v!r}", f"{W}.trajectory.{k}")
+                raise ScenarioError(f"must be an integer, got {v!r}", f"{where}.{k}")
             kw[name] = v
         else:
-            kw[name] = _num(td, k, f"{W}.trajectory", cur)
+            kw[name] = _num(td, k, where, cur)
     try:
-        traj = TrajectoryConfig(**kw)
+        return TrajectoryConfig(**kw)
     except ScenarioError as e:
-        raise ScenarioError(str(e).split(": ", 1)[-1], f"{W}.trajectory.{e.field}") from None
-    pd = _table(meta, "path", W)
-    _unknown(pd, {"k", "n_fictitious"}, f"{W}.path")
-    path_k = _num(pd, "k", f"{W}.path", dflt["path_k"].default, lo=0.0, hi=1.0)
-    nf = pd.get("n_fictitious", dflt["n_fictitious"].default)
+        raise _renamed(e, where) from None
+
+
+def _path(meta: Mapping) -> tuple[float, int]:
+    """The path-planning weight ``k`` in [0, 1] and the number of fictitious targets."""
+    where = f"{_W}.path"
+    pd = _table(meta, "path", _W)
+    _unknown(pd, {"k", "n_fictitious"}, where)
+    path_k = _num(pd, "k", where, _default("path_k"), lo=0.0, hi=1.0)
+    nf = pd.get("n_fictitious", _default("n_fictitious"))
     if not isinstance(nf, int) or isinstance(nf, bool) or nf < 0:
-        raise ScenarioError(f"must be a non-negative integer, got {nf!r}", f"{W}.path.n_fictitious")
-    # targets
+        raise ScenarioError(f"must be a non-negative integer, got {nf!r}", f"{where}.n_fictitious")
+    return path_k, nf
+
+
+def _targets(meta: Mapping, a) -> list[SuspectedTarget]:
+    """The suspected targets, each inside the area ``a`` [km]."""
     raw = meta.get("targets")
     if not isinstance(raw, list) or not raw:
-        raise ScenarioError("needs a non-empty list of suspected targets", f"{W}.targets")
+        raise ScenarioError("needs a non-empty list of suspected targets", f"{_W}.targets")
     targets = []
-    a = scenario.area
     for i, t in enumerate(raw):
-        where = f"{W}.targets[{i}]"
+        where = f"{_W}.targets[{i}]"
         if not isinstance(t, Mapping):
             raise ScenarioError("must be a table/object", where)
         _unknown(t, {"position", "present", "prior", "name"}, where)
@@ -323,7 +356,11 @@ def mission_from_scenario(scenario: Scenario) -> MissionSpec:
             if not 0.0 < prior < 1.0:
                 raise ScenarioError(f"must lie strictly between 0 and 1, got {prior}", f"{where}.prior")
         targets.append(SuspectedTarget((x, y), present, prior, str(t.get("name", f"T{i + 1}"))))
-    # vehicles
+    return targets
+
+
+def _vehicle_names(scenario: Scenario, classes: Mapping) -> list[str]:
+    """The UAVs' names, each present, unique and of a known class."""
     if not scenario.vehicles:
         raise ScenarioError("the mission needs at least one UAV", "vehicles")
     names = [v.name for v in scenario.vehicles]
@@ -334,17 +371,26 @@ def mission_from_scenario(scenario: Scenario) -> MissionSpec:
             raise ScenarioError(f"duplicate name {v.name!r}", f"vehicles[{i}].name")
         if v.role not in classes:
             raise ScenarioError(f"unknown class {v.role!r}; use one of {sorted(classes)}", f"vehicles[{i}].role")
-    # events
+    return names
+
+
+def _losses(meta: Mapping, names: list[str]) -> list[tuple[str, float]]:
+    """``(uav, time [s])`` of each UAV lost."""
     losses = []
     for i, e in enumerate(meta.get("losses", [])):
-        where = f"{W}.losses[{i}]"
+        where = f"{_W}.losses[{i}]"
         if not isinstance(e, Mapping) or e.get("uav") not in names:
             raise ScenarioError(f"needs uav (one of {names}) and time [s]", where)
         _unknown(e, {"uav", "time"}, where)
         losses.append((str(e["uav"]), _num(e, "time", where, 0.0, lo=0.0)))
+    return losses
+
+
+def _comm_skips(meta: Mapping, names: list[str]) -> list[tuple[str, float, float]]:
+    """``(uav or '*', from [s], to [s])`` of each communication outage."""
     skips = []
     for i, e in enumerate(meta.get("comm_skips", [])):
-        where = f"{W}.comm_skips[{i}]"
+        where = f"{_W}.comm_skips[{i}]"
         if not isinstance(e, Mapping) or e.get("uav", "*") not in names + ["*"]:
             raise ScenarioError(f"needs uav (one of {names} or '*'), from and to [s]", where)
         _unknown(e, {"uav", "from", "to"}, where)
@@ -352,28 +398,66 @@ def mission_from_scenario(scenario: Scenario) -> MissionSpec:
         if t1 <= t0:
             raise ScenarioError(f"'to' ({t1}) must exceed 'from' ({t0}) [s]", f"{where}.to")
         skips.append((str(e.get("uav", "*")), t0, t1))
+    return skips
+
+
+def _unknown_threats(meta: Mapping, n_threats: int) -> list[int]:
+    """Indices of the threats the UAVs do not know at the start."""
     unknown = meta.get("unknown_threats", [])
-    if not isinstance(unknown, list) or not all(isinstance(k, int) and 0 <= k < len(scenario.threats)
-                                                 for k in unknown):
-        raise ScenarioError(f"must be a list of threat indices in [0, {len(scenario.threats)})",
-                            f"{W}.unknown_threats")
+    if not isinstance(unknown, list) or not all(isinstance(k, int) and 0 <= k < n_threats for k in unknown):
+        raise ScenarioError(f"must be a list of threat indices in [0, {n_threats})", f"{_W}.unknown_threats")
+    return unknown
+
+
+def _seed(meta: Mapping) -> int:
     seed = meta.get("seed", 0)
     if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
-        raise ScenarioError(f"must be a non-negative integer, got {seed!r}", f"{W}.seed")
-    probs = {k: _num(meta, k, W, dflt[k].default, lo=0.0, hi=1.0) for k in
+        raise ScenarioError(f"must be a non-negative integer, got {seed!r}", f"{_W}.seed")
+    return seed
+
+
+def _priors(meta: Mapping) -> dict[str, float]:
+    """The prior probabilities of a target, a threat and a known threat, each strictly inside (0, 1)."""
+    probs = {k: _num(meta, k, _W, _default(k), lo=0.0, hi=1.0) for k in
              ("prior_target", "prior_threat", "prior_known_threat")}
     for k, v in probs.items():
         if not 0.0 < v < 1.0:
-            raise ScenarioError(f"must lie strictly between 0 and 1, got {v}", f"{W}.{k}")
+            raise ScenarioError(f"must lie strictly between 0 and 1, got {v}", f"{_W}.{k}")
+    return probs
+
+
+def mission_from_scenario(scenario: Scenario) -> MissionSpec:
+    """Read and validate the mission of a scenario (see the module docstring for the schema).
+
+    The tables are read in the order of the schema; the first bad field stops the reading.
+
+    Raises
+    ------
+    ScenarioError
+        Naming the offending field.
+    """
+    meta = _meta(scenario)
+    classes = _classes(meta)
+    th = _thresholds(meta)
+    search, rwr, task_radius = _sensors(meta)
+    traj = _trajectory(meta)
+    path_k, nf = _path(meta)
+    targets = _targets(meta, scenario.area)
+    names = _vehicle_names(scenario, classes)
+    losses = _losses(meta, names)
+    skips = _comm_skips(meta, names)
+    unknown = _unknown_threats(meta, len(scenario.threats))
+    seed = _seed(meta)
+    probs = _priors(meta)
     return MissionSpec(
         scenario=scenario, targets=tuple(targets), classes=classes, thresholds=th, trajectory=traj,
         search=search, rwr=rwr, task_radius=task_radius,
-        cell=_num(meta, "cell", W, dflt["cell"].default, lo=0.0, strict_lo=True), **probs,
-        false_threat_range=_num(meta, "false_threat_range", W, dflt["false_threat_range"].default, lo=0.0),
+        cell=_num(meta, "cell", _W, _default("cell"), lo=0.0, strict_lo=True), **probs,
+        false_threat_range=_num(meta, "false_threat_range", _W, _default("false_threat_range"), lo=0.0),
         path_k=path_k, n_fictitious=nf,
-        t_max=_num(meta, "t_max", W, dflt["t_max"].default, lo=0.0, strict_lo=True), seed=seed,
+        t_max=_num(meta, "t_max", _W, _default("t_max"), lo=0.0, strict_lo=True), seed=seed,
         unknown_threats=tuple(unknown), losses=tuple(losses), comm_skips=tuple(skips),
-        home_radius=_num(meta, "home_radius", W, dflt["home_radius"].default, lo=0.0, strict_lo=True))
+        home_radius=_num(meta, "home_radius", _W, _default("home_radius"), lo=0.0, strict_lo=True))
 
 
 def mission_to_scenario(spec: MissionSpec) -> Scenario:
