@@ -97,6 +97,13 @@ class _CellRisk:
         pts = np.concatenate([pts, np.full(pts.shape[:2] + (1,), self.altitude)], axis=-1)
         self.values[idx[:, 0], idx[:, 1]] = overall_risk(pts, self.scenario, model=self.model).mean(axis=1)
 
+    def cell_of(self, p) -> tuple[int, int]:
+        """The cell holding the point ``p`` [km] (points outside the area: the nearest cell)."""
+        a = self.scenario.area
+        i = int(np.clip(np.floor((p[0] - a.xmin) / a.width * self.nx), 0, self.nx - 1))
+        j = int(np.clip(np.floor((p[1] - a.ymin) / a.height * self.ny), 0, self.ny - 1))
+        return i, j
+
     def all(self) -> np.ndarray:
         self.ensure([(i, j) for i in range(self.nx) for j in range(self.ny)])
         return self.values
@@ -112,6 +119,105 @@ def cell_risk_grid(scenario: Scenario, altitude: float, cfg: BouncingConfig,
     """
     cr = _CellRisk(scenario, altitude, cfg, model)
     return cr.all(), cr.xc, cr.yc
+
+
+class _Flight:
+    """One M5 flight over the cell grid: the phase, the turning side and the memory of the bounces.
+
+    Parameters
+    ----------
+    cr : _CellRisk
+    cfg : BouncingConfig
+    start, goal : (int, int)
+        Cells of the start and the goal (never blocked: the mission is there).
+    """
+
+    def __init__(self, cr: _CellRisk, cfg: BouncingConfig, start: tuple[int, int], goal: tuple[int, int]) -> None:
+        self.cr, self.threshold = cr, cfg.threshold
+        self.start, self.goal = start, goal
+        self.gxy = np.array([cr.xc[goal[0]], cr.yc[goal[1]]])  # distances are measured to the goal cell
+        self.cur = start
+        self.phase, self.heading, self.side = 1, 0, 1
+        self.leave_points: set[tuple[int, int]] = set()
+        self.visits: dict[tuple[int, int, int, int], int] = {}
+        self.bounces = 0
+        self.d_hit = np.inf
+        self.status = ""
+
+    def blocked(self, c) -> bool:
+        # the start and goal cells are where the mission is: never blocked
+        return c != self.start and c != self.goal and self.cr.values[c] > self.threshold
+
+    def dist(self, c) -> float:
+        """Distance from the centre of cell ``c`` to the goal cell's [km]."""
+        return float(np.hypot(self.cr.xc[c[0]] - self.gxy[0], self.cr.yc[c[1]] - self.gxy[1]))
+
+    def inside(self, c) -> bool:
+        return 0 <= c[0] < self.cr.nx and 0 <= c[1] < self.cr.ny
+
+    def free(self, c) -> bool:
+        # a UAV inside a risky region may always move to a cell that is no riskier (escape)
+        risk = self.cr.values
+        return self.inside(c) and (not self.blocked(c)
+                                   or (risk[self.cur] > self.threshold and risk[c] <= risk[self.cur]))
+
+    def step(self) -> tuple[int, int] | None:
+        """The next cell (the phase updated), or None when the flight ends here (``status`` says why)."""
+        cur = self.cur
+        nbrs = [(cur[0] + d[0], cur[1] + d[1]) for d in _DIRS]
+        self.cr.ensure(nbrs)  # sense the neighbourhood
+        # the neighbour that minimises the distance to the target, free or not
+        dists = [self.dist(c) if self.inside(c) else np.inf for c in nbrs]
+        best = int(np.argmin(dists))
+        greedy_ok = self.free(nbrs[best]) and dists[best] < self.dist(cur)
+        if self.phase == 2 and greedy_ok and dists[best] < self.d_hit and cur not in self.leave_points:
+            self.leave_points.add(cur)
+            self.phase = 1
+        if self.phase == 2:
+            return self._follow(nbrs)
+        if greedy_ok:
+            self.heading = best
+            return nbrs[best]
+        return self._bounce(nbrs, dists, best)
+
+    def _bounce(self, nbrs: list, dists: list, best: int) -> tuple[int, int] | None:
+        """Phase I -> II at a boundary: turn to the side whose first free cell is nearer the target."""
+        self.phase, self.bounces, self.d_hit = 2, self.bounces + 1, self.dist(self.cur)
+        cands = {}
+        for s in (1, -1):
+            hit = self._first_free(nbrs, best, s, range(1, 8))
+            if hit is not None:
+                k, h = hit
+                cands[s] = (dists[h], k, h)
+        if not cands:
+            self.status = "no_path"
+            return None
+        self.side = min(cands, key=lambda s: (cands[s][1], cands[s][0]))
+        self.heading = cands[self.side][2]
+        return nbrs[self.heading]
+
+    def _first_free(self, nbrs: list, heading: int, side: int, turns) -> tuple[int, int] | None:
+        """``(k, direction)`` of the first ``k`` of ``turns`` whose neighbour ``heading + side k`` is free."""
+        for k in turns:
+            h = (heading + side * k) % 8
+            if self.free(nbrs[h]):
+                return k, h
+        return None
+
+    def _follow(self, nbrs: list) -> tuple[int, int] | None:
+        """Phase II: the wall lies opposite to the turn; scan from the wall side (hug it), then away."""
+        hit = self._first_free(nbrs, self.heading, self.side, range(-2, 6))
+        if hit is None:
+            self.status = "no_path"
+            return None
+        self.heading = h = hit[1]
+        # the same boundary cell, heading and side again and again: the boundary has no gap
+        state = (self.cur[0], self.cur[1], self.heading, self.side)
+        self.visits[state] = self.visits.get(state, 0) + 1
+        if self.visits[state] > 6:
+            self.status = "loop"
+            return None
+        return nbrs[h]
 
 
 def bouncing_plan(scenario: Scenario, vehicle: int = 0, cfg: BouncingConfig = BouncingConfig(),
@@ -130,100 +236,28 @@ def bouncing_plan(scenario: Scenario, vehicle: int = 0, cfg: BouncingConfig = Bo
     v = scenario.vehicles[vehicle]
     t0 = time.perf_counter()
     cr = _CellRisk(scenario, v.start[2], cfg, model)
-    nx, ny, xc, yc, risk = cr.nx, cr.ny, cr.xc, cr.yc, cr.values
-
-    a = scenario.area
-
-    def cell_of(p) -> tuple[int, int]:
-        i = int(np.clip(np.floor((p[0] - a.xmin) / a.width * nx), 0, nx - 1))
-        j = int(np.clip(np.floor((p[1] - a.ymin) / a.height * ny), 0, ny - 1))
-        return i, j
-
-    start, goal = cell_of(v.start), cell_of(v.goal)
-    gxy = np.array([xc[goal[0]], yc[goal[1]]])  # distances are measured to the goal cell
-    cr.ensure([start, goal])
+    fl = _Flight(cr, cfg, cr.cell_of(v.start), cr.cell_of(v.goal))
+    cr.ensure([fl.start, fl.goal])
     setup = time.perf_counter() - t0
 
-    def blocked(c) -> bool:
-        # the start and goal cells are where the mission is: never blocked
-        return c != start and c != goal and risk[c] > cfg.threshold
-
-    def dist(c) -> float:
-        return float(np.hypot(xc[c[0]] - gxy[0], yc[c[1]] - gxy[1]))
-
-    def inside(c) -> bool:
-        return 0 <= c[0] < nx and 0 <= c[1] < ny
-
-    def free(c) -> bool:
-        # a UAV inside a risky region may always move to a cell that is no riskier (escape)
-        return inside(c) and (not blocked(c) or (risk[cur] > cfg.threshold and risk[c] <= risk[cur]))
-
-    path = [start]
+    path = [fl.start]
     phases = [1]
     compute = []
-    phase, heading, side = 1, 0, 1
-    leave_points: set[tuple[int, int]] = set()
-    visits: dict[tuple[int, int, int, int], int] = {}
-    bounces = 0
-    d_hit = np.inf
     status = "max_steps"
-    cur = start
     for _ in range(cfg.max_steps):  # noqa: B007
         ts = time.perf_counter()
-        if cur == goal:
+        if fl.cur == fl.goal:
             status = "reached"
             break
-        nbrs = [(cur[0] + d[0], cur[1] + d[1]) for d in _DIRS]
-        cr.ensure(nbrs)  # sense the neighbourhood
-        # the neighbour that minimises the distance to the target, free or not
-        dists = [dist(c) if inside(c) else np.inf for c in nbrs]
-        best = int(np.argmin(dists))
-        greedy_ok = free(nbrs[best]) and dists[best] < dist(cur)
-        if phase == 2 and greedy_ok and dists[best] < d_hit and cur not in leave_points:
-            leave_points.add(cur)
-            phase = 1
-        if phase == 1:
-            if greedy_ok:
-                heading = best
-                nxt = nbrs[best]
-            else:
-                # met a boundary: turn to the side whose first free cell is nearer the target
-                phase, bounces, d_hit = 2, bounces + 1, dist(cur)
-                cands = {}
-                for s in (1, -1):
-                    for k in range(1, 8):
-                        h = (best + s * k) % 8
-                        if free(nbrs[h]):
-                            cands[s] = (dists[h], k, h)
-                            break
-                if not cands:
-                    status = "no_path"
-                    break
-                side = min(cands, key=lambda s: (cands[s][1], cands[s][0]))
-                heading = cands[side][2]
-                nxt = nbrs[heading]
-        else:
-            # the wall lies opposite to the turn: scan from the wall side (hug it), then away
-            nxt = None
-            for k in range(-2, 6):
-                h = (heading + side * k) % 8
-                if free(nbrs[h]):
-                    heading, nxt = h, nbrs[h]
-                    break
-            if nxt is None:
-                status = "no_path"
-                break
-            # the same boundary cell, heading and side again and again: the boundary has no gap
-            state = (cur[0], cur[1], heading, side)
-            visits[state] = visits.get(state, 0) + 1
-            if visits[state] > 6:
-                status = "loop"
-                break
-        cur = nxt
-        path.append(cur)
-        phases.append(phase)
+        nxt = fl.step()
+        if nxt is None:
+            status = fl.status
+            break
+        fl.cur = nxt
+        path.append(nxt)
+        phases.append(fl.phase)
         compute.append(time.perf_counter() - ts)
-    pts = np.array([[xc[i], yc[j], v.start[2]] for i, j in path])
+    pts = np.array([[cr.xc[i], cr.yc[j], v.start[2]] for i, j in path])
     pts[0] = v.start
     if status == "reached":
         pts = np.vstack([pts, np.asarray(v.goal)[None]])
@@ -231,4 +265,4 @@ def bouncing_plan(scenario: Scenario, vehicle: int = 0, cfg: BouncingConfig = Bo
     if compute:
         compute[0] += setup  # the risk grid is part of the first waypoint's computation
     return Plan(waypoints=pts, times=None, compute_times=np.array(compute), status=status,
-                extra={"bounces": bounces, "phases": phases, "cells": [nx, ny], "threshold": cfg.threshold})
+                extra={"bounces": fl.bounces, "phases": phases, "cells": [cr.nx, cr.ny], "threshold": cfg.threshold})
