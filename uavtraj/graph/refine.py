@@ -153,47 +153,86 @@ def refine_path(waypoints: Any, threats: Any, strengths: Any = None, *, area: An
         raise ScenarioError("a path needs at least two points", "waypoints")
     pos, _ = threat_positions(threats, strengths) if not _is_risk(rule) else (_risk_positions(threats), None)
     T = pos[:, :2] if len(pos) else np.zeros((0, 2))
+    ref = _Refiner(threats, strengths, T, area=area, k=k, scale=scale, rule=rule, height=height, model=model,
+                   risk_tol=risk_tol, min_step=min_step, rings=rings, directions=directions,
+                   length_bound=length_bound)
+    moves = {"endpoint": 0, "along": 0, "removed": 0}
+    before = polyline_cost(P, threats, strengths, k=k, scale=scale, rule=rule, height=height, model=model)
+    passes = 0
+    P = _shortcut(P, ref.cost, moves, ref.length_ok)
+    for passes in range(1, max_passes + 1):
+        P, moved_end = ref.endpoint_search(P, moves)
+        P, moved_along = ref.along_search(P, moves)
+        P = _shortcut(P, ref.cost, moves, ref.length_ok)
+        if not (moved_end or moved_along):
+            break
+    after = polyline_cost(P, threats, strengths, k=k, scale=scale, rule=rule, height=height, model=model)
+    return RefineResult(P, before, after, moves, passes)
 
-    def cost(A, B):
-        return _seg_cost(A, B, threats, strengths, k, scale, rule, height, model)
 
-    def in_area(Q):
+class _Refiner:
+    """The two local searches of :func:`refine_path` with its (checked) settings.
+
+    ``T`` (n, 2) holds the threats' positions [km], for the search radii."""
+
+    def __init__(self, threats, strengths, T: np.ndarray, *, area, k: float, scale: float, rule: str,
+                 height: float | None, model, risk_tol: float, min_step: float, rings: int, directions: int,
+                 length_bound: float | None) -> None:
+        self.threats, self.strengths, self.T = threats, strengths, T
+        self.area, self.k, self.scale, self.rule, self.height, self.model = area, k, scale, rule, height, model
+        self.risk_tol, self.min_step, self.rings, self.length_bound = risk_tol, min_step, rings, length_bound
+        ang = 2 * np.pi * np.arange(directions) / directions
+        self.unit = np.column_stack([np.cos(ang), np.sin(ang)])
+
+    def cost(self, A, B) -> np.ndarray:
+        """Eq. 6.3.3 cost of the sectors ``A[i] -> B[i]``."""
+        return _seg_cost(A, B, self.threats, self.strengths, self.k, self.scale, self.rule, self.height, self.model)
+
+    def in_area(self, Q: np.ndarray) -> np.ndarray:
+        area = self.area
         if area is None:
             return np.ones(len(Q), dtype=bool)
         return (Q[:, 0] >= area.xmin) & (Q[:, 0] <= area.xmax) & (Q[:, 1] >= area.ymin) & (Q[:, 1] <= area.ymax)
 
-    def length_ok(P2):
-        return length_bound is None or np.sum(np.linalg.norm(np.diff(_lift(P2, height), axis=0), axis=1)) <= length_bound
+    def length_ok(self, P2: np.ndarray) -> bool:
+        return (self.length_bound is None
+                or np.sum(np.linalg.norm(np.diff(_lift(P2, self.height), axis=0), axis=1)) <= self.length_bound)
 
-    def nearest_threat(q):
-        return float(np.min(np.linalg.norm(T - q, axis=1))) if len(T) else np.inf
+    def nearest_threat(self, q: np.ndarray) -> float:
+        """Distance from ``q`` to the nearest threat [km] (``inf`` without threats)."""
+        return float(np.min(np.linalg.norm(self.T - q, axis=1))) if len(self.T) else np.inf
 
-    moves = {"endpoint": 0, "along": 0, "removed": 0}
-    before = polyline_cost(P, threats, strengths, k=k, scale=scale, rule=rule, height=height, model=model)
-    ang = 2 * np.pi * np.arange(directions) / directions
-    unit = np.column_stack([np.cos(ang), np.sin(ang)])
-    passes = 0
-    P = _shortcut(P, cost, moves, length_ok)
-    for passes in range(1, max_passes + 1):
+    def _best_via(self, a: np.ndarray, b: np.ndarray, C: np.ndarray, old: float) -> int | None:
+        """Index of the candidate of ``C`` that makes ``a -> C -> b`` cheapest, if it beats ``old`` by ``risk_tol``."""
+        new = self.cost(np.repeat(a[None], len(C), 0), C) + self.cost(C, np.repeat(b[None], len(C), 0))
+        j = int(np.argmin(new))
+        return j if new[j] < (1.0 - self.risk_tol) * old else None
+
+    def endpoint_search(self, P: np.ndarray, moves: dict) -> tuple[np.ndarray, bool]:
+        """Move every interior point to the best point on rings around it (the path and whether it moved)."""
         moved = False
-        # end-point search: every interior point
+        rings = self.rings
         for i in range(1, len(P) - 1):
             a, p, b = P[i - 1], P[i], P[i + 1]
-            rad = max(min_step, min(0.5 * nearest_threat(p), 0.5 * np.linalg.norm(p - a), 0.5 * np.linalg.norm(b - p)))
-            C = (p + (rad * np.arange(1, rings + 1) / rings)[:, None, None] * unit[None]).reshape(-1, 2)
-            C = C[in_area(C)]
+            rad = max(self.min_step, min(0.5 * self.nearest_threat(p), 0.5 * np.linalg.norm(p - a),
+                                         0.5 * np.linalg.norm(b - p)))
+            C = (p + (rad * np.arange(1, rings + 1) / rings)[:, None, None] * self.unit[None]).reshape(-1, 2)
+            C = C[self.in_area(C)]
             if not len(C):
                 continue
-            old = float(np.sum(cost(np.array([a, p]), np.array([p, b]))))
-            new = cost(np.repeat(a[None], len(C), 0), C) + cost(C, np.repeat(b[None], len(C), 0))
-            j = int(np.argmin(new))
-            if new[j] < (1.0 - risk_tol) * old:
+            j = self._best_via(a, b, C, float(np.sum(self.cost(np.array([a, p]), np.array([p, b])))))
+            if j is not None:
                 P2 = P.copy()
                 P2[i] = C[j]
-                if length_ok(P2):
+                if self.length_ok(P2):
                     P, moved = P2, True
                     moves["endpoint"] += 1
-        # along-path search: a new point across the middle of every sector
+        return P, moved
+
+    def along_search(self, P: np.ndarray, moves: dict) -> tuple[np.ndarray, bool]:
+        """Insert into every sector the best point on a band across its middle (the path and whether it moved)."""
+        moved = False
+        rings, min_step = self.rings, self.min_step
         i = 0
         while i < len(P) - 1:
             a, b = P[i], P[i + 1]
@@ -203,26 +242,19 @@ def refine_path(waypoints: Any, threats: Any, strengths: Any = None, *, area: An
                 continue
             mid = 0.5 * (a + b)
             nrm = np.array([-(b - a)[1], (b - a)[0]]) / L
-            band = max(min_step, min(0.5 * nearest_threat(mid), 0.25 * L))
+            band = max(min_step, min(0.5 * self.nearest_threat(mid), 0.25 * L))
             off = band * np.concatenate([-np.arange(rings, 0, -1), np.arange(1, rings + 1)]) / rings
             C = mid + off[:, None] * nrm
-            C = C[in_area(C)]
-            if len(C):
-                old = float(cost(a, b)[0])
-                new = cost(np.repeat(a[None], len(C), 0), C) + cost(C, np.repeat(b[None], len(C), 0))
-                j = int(np.argmin(new))
-                if new[j] < (1.0 - risk_tol) * old:
-                    P2 = np.insert(P, i + 1, C[j], axis=0)
-                    if length_ok(P2):
-                        P, moved = P2, True
-                        moves["along"] += 1
-                        i += 1
+            C = C[self.in_area(C)]
+            j = self._best_via(a, b, C, float(self.cost(a, b)[0])) if len(C) else None
+            if j is not None:
+                P2 = np.insert(P, i + 1, C[j], axis=0)
+                if self.length_ok(P2):
+                    P, moved = P2, True
+                    moves["along"] += 1
+                    i += 1              # the two new sectors are not searched again in this pass
             i += 1
-        P = _shortcut(P, cost, moves, length_ok)
-        if not moved:
-            break
-    after = polyline_cost(P, threats, strengths, k=k, scale=scale, rule=rule, height=height, model=model)
-    return RefineResult(P, before, after, moves, passes)
+        return P, moved
 
 
 def _is_risk(rule: str) -> bool:

@@ -171,7 +171,25 @@ def bounded_voronoi(sites: Any, area: Any, *, tol: float | None = None) -> nx.Gr
     scale = max(area.width, area.height)
     tol = 1e-9 * scale if tol is None else _finite_number(tol, "tol", low=0.0, strict=True, unit=" [km]")
     _check_sites(P, area, tol)
-    N = len(P)
+    polys = _clipped_cells(P, area, scale)
+    ids, xy = _merged_vertices(polys, area, tol)
+    counts = np.array([len(p) for p in polys])
+    cells, cell_nodes, edges = _cells_and_edges(ids, counts, xy)
+    on_border = ((np.abs(xy[:, 0] - area.xmin) <= tol) | (np.abs(xy[:, 0] - area.xmax) <= tol)
+                 | (np.abs(xy[:, 1] - area.ymin) <= tol) | (np.abs(xy[:, 1] - area.ymax) <= tol))
+    G = nx.Graph()
+    G.add_nodes_from((k, {"pos": (float(x), float(y)), "border": bool(bd)})
+                     for k, (x, y), bd in zip(range(len(xy)), xy, on_border))
+    G.add_edges_from((int(u), int(v), {"sites": (int(p), int(q)), "border": bool(q < 0)}) for u, v, p, q in edges)
+    G.graph.update(cells=cells, cell_nodes=cell_nodes, sites=P, area=area, xy=xy, tol=tol)
+    return G
+
+
+def _clipped_cells(P: np.ndarray, area: Area, scale: float) -> list[np.ndarray]:
+    """Voronoi cell of each site, counter-clockwise and clipped to the area [km].
+
+    The sites are mirrored about the four sides of a box padded by a quarter of the area's
+    larger side, so that every cell of a real site is bounded (Appendix A)."""
     pad = 0.25 * scale
     lo = np.array([area.xmin - pad, area.ymin - pad])
     hi = np.array([area.xmax + pad, area.ymax + pad])
@@ -182,10 +200,9 @@ def bounded_voronoi(sites: Any, area: Any, *, tol: float | None = None) -> nx.Gr
             Q[:, axis] = 2.0 * bound - Q[:, axis]
             mirrors.append(Q)
     vor = Voronoi(np.concatenate(mirrors))
-
     inside_tol = 1e-12 * scale
     polys: list[np.ndarray] = []
-    for i in range(N):
+    for i in range(len(P)):
         reg = vor.regions[vor.point_region[i]]
         V = vor.vertices[reg]
         ang = np.arctan2(V[:, 1] - P[i, 1], V[:, 0] - P[i, 0])
@@ -194,9 +211,15 @@ def bounded_voronoi(sites: Any, area: Any, *, tol: float | None = None) -> nx.Gr
                 or V[:, 1].min() < area.ymin - inside_tol or V[:, 1].max() > area.ymax + inside_tol):
             V = _clip_box(V, area)
         polys.append(V)
+    return polys
 
-    # merge coincident vertices (shared clip points, degenerate Qhull vertices)
-    counts = np.array([len(p) for p in polys])
+
+def _merged_vertices(polys: list[np.ndarray], area: Area, tol: float) -> tuple[np.ndarray, np.ndarray]:
+    """Node id of every cell vertex (in the order of ``polys``) and the node positions [km].
+
+    Vertices within ``tol`` of each other (shared clip points, degenerate Qhull vertices)
+    are one node, numbered in the order of first appearance and placed at that first
+    vertex; coordinates within ``tol`` of a side are put on it."""
     allv = np.concatenate(polys)
     for axis, (a, b) in enumerate(((area.xmin, area.xmax), (area.ymin, area.ymax))):
         allv[np.abs(allv[:, axis] - a) <= tol, axis] = a
@@ -213,14 +236,18 @@ def bounded_voronoi(sites: Any, area: Any, *, tol: float | None = None) -> nx.Gr
     order = np.argsort(first)
     new_id = np.empty(len(uniq), dtype=int)
     new_id[order] = np.arange(len(uniq))
-    ids = new_id[np.searchsorted(uniq, comp)]
-    xy = allv[np.sort(first)]
+    return new_id[np.searchsorted(uniq, comp)], allv[np.sort(first)]
 
+
+def _cells_and_edges(ids: np.ndarray, counts: np.ndarray, xy: np.ndarray):
+    """Cells as polygons and node lists, and the edges ``(u, v, site, other site or -1)``.
+
+    Each edge is listed by one (border: the other site is -1) or two (interior) cells."""
     cell_nodes: list[list[int]] = []
     cells: list[np.ndarray] = []
     tails, heads, owner = [], [], []
     starts = np.concatenate([[0], np.cumsum(counts)])
-    for i in range(N):
+    for i in range(len(counts)):
         c = ids[starts[i]:starts[i + 1]]
         keep = c != np.roll(c, 1)  # drop repeated consecutive nodes (cyclic)
         c = c[keep] if keep.any() else c[:1]
@@ -237,7 +264,6 @@ def bounded_voronoi(sites: Any, area: Any, *, tol: float | None = None) -> nx.Gr
     order = np.argsort(key, kind="stable")
     key, a, b, own = key[order], a[order], b[order], own[order]
     first = np.concatenate([[True], key[1:] != key[:-1]])
-    # each edge is listed by one (border) or two (interior) cells
     grp = np.cumsum(first) - 1
     ng = int(grp[-1]) + 1
     s1 = np.full(ng, -1)
@@ -245,17 +271,7 @@ def bounded_voronoi(sites: Any, area: Any, *, tol: float | None = None) -> nx.Gr
     s1[grp[first]] = own[first]
     second = ~first
     s2[grp[second]] = own[second]
-    ea, eb = a[first], b[first]
-
-    on_border = ((np.abs(xy[:, 0] - area.xmin) <= tol) | (np.abs(xy[:, 0] - area.xmax) <= tol)
-                 | (np.abs(xy[:, 1] - area.ymin) <= tol) | (np.abs(xy[:, 1] - area.ymax) <= tol))
-    G = nx.Graph()
-    G.add_nodes_from((k, {"pos": (float(x), float(y)), "border": bool(bd)})
-                     for k, (x, y), bd in zip(range(len(xy)), xy, on_border))
-    G.add_edges_from((int(u), int(v), {"sites": (int(p), int(q)), "border": bool(q < 0)})
-                     for u, v, p, q in zip(ea, eb, s1, s2))
-    G.graph.update(cells=cells, cell_nodes=cell_nodes, sites=P, area=area, xy=xy, tol=tol)
-    return G
+    return cells, cell_nodes, zip(a[first], b[first], s1, s2)
 
 
 def node_xy(G: nx.Graph) -> np.ndarray:
