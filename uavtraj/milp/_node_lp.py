@@ -15,6 +15,7 @@ import time
 import numpy as np
 import scipy.sparse as sp
 
+from ..errors import SolverError
 from ._highs import SolverOptions, _new_highs
 
 __all__ = ["NodeLp"]
@@ -45,11 +46,28 @@ class NodeLp:
 
     def __init__(self, problem, fams, trivial, options: SolverOptions, *, split: bool = True,
                  drop_redundant: bool = True) -> None:
-        import highspy
-
         base = problem.base.build()
         self.n = base.n_vars
         self.integer = bool(base.n_integer)
+        m0 = base.A.shape[0]
+        A, c, lb, ub = self._assemble(base, fams, trivial)
+        self.split = None
+        if split:
+            A, c, lb, ub = self._split(problem, A, c, lb, ub)
+        if drop_redundant:
+            A = self._drop_redundant(A, lb, ub, m0)
+        integ = np.zeros(A.shape[1], dtype=np.int32)
+        integ[: self.n] = base.integer
+        self.h, self.hs = self._highs(options, A, c, lb, ub, integ)
+        self.n_all = A.shape[1]
+        self.forced: set = set()
+        self.iterations = 0
+        self.lp_time = 0.0
+
+    def _assemble(self, base, fams, trivial) -> tuple:
+        """The LP ``(A, c, lb, ub)``: the base model, then per family the rows of its groups that
+        are not trivial (bounds ``(-inf, inf)``) and their soft variables (fixed at their best
+        values); sets ``rl, ru, offset`` and the maps ``row_of, col_of, rhs, best``."""
         A0 = base.A.tocsr()
         m0 = A0.shape[0]
         rows, cols, vals = [], [], []
@@ -92,27 +110,23 @@ class NodeLp:
             self.col_of.append(col)
             self.rhs.append(np.asarray(d.rhs))
             self.best.append(d.m_best() if S else np.zeros((G, 0)))
-        n_all, m_all = c_next, r_next
         coo = A0.tocoo()
         R = np.concatenate([coo.row] + rows)
         Cc = np.concatenate([coo.col] + cols)
         V = np.concatenate([coo.data] + vals)
         nz = V != 0.0
-        A = sp.csc_matrix((V[nz], (R[nz], Cc[nz])), shape=(m_all, n_all))
+        A = sp.csc_matrix((V[nz], (R[nz], Cc[nz])), shape=(r_next, c_next))
         A.sum_duplicates()
         cat = (lambda a, parts: np.concatenate([a] + parts) if parts else a)
-        c = cat(base.c, c_soft)
-        lb = cat(base.lb, lb_soft)
-        ub = cat(base.ub, ub_soft)
         self.rl = cat(base.rl, rl)
         self.ru = cat(base.ru, ru)
         self.offset = float(base.offset) + float(sum(np.sum(d.best_offset()[trivial[f]]) for f, d in enumerate(fams)))
-        self.split = None
-        if split:
-            A, c, lb, ub = self._split(problem, A, c, lb, ub)
-        if drop_redundant:
-            A = self._drop_redundant(A, lb, ub, m0)
-        n_all, m_all = A.shape[1], A.shape[0]
+        return A, cat(base.c, c_soft), cat(base.lb, lb_soft), cat(base.ub, ub_soft)
+
+    def _highs(self, options: SolverOptions, A, c, lb, ub, integ):
+        """The HiGHS instance holding the LP (dual simplex, no presolve), and the ``highspy`` module."""
+        import highspy
+
         h = _new_highs()
         h.setOptionValue("output_flag", False)
         h.setOptionValue("threads", int(options.threads))
@@ -126,18 +140,13 @@ class NodeLp:
         if self.integer:          # node problems with integer columns: their values are used as bounds
             h.setOptionValue("mip_rel_gap", 0.0)
             h.setOptionValue("mip_abs_gap", 0.0)
-        integ = np.zeros(n_all, dtype=np.int32)
-        integ[: self.n] = base.integer
+        n_all, m_all = A.shape[1], A.shape[0]
         st = h.passModel(n_all, m_all, int(A.nnz), int(highspy.MatrixFormat.kColwise), int(highspy.ObjSense.kMinimize),
                          self.offset, c, lb, ub, self.rl, self.ru, A.indptr.astype(np.int32),
                          A.indices.astype(np.int32), A.data.astype(float), integ)
         if st == highspy.HighsStatus.kError:
-            raise RuntimeError("HiGHS rejected the node LP")
-        self.h, self.hs = h, highspy
-        self.n_all = n_all
-        self.forced: set = set()
-        self.iterations = 0
-        self.lp_time = 0.0
+            raise SolverError("HiGHS rejected the node LP")
+        return h, highspy
 
     def _split(self, problem, A, c, lb, ub):
         r"""Write each state and input with a 1-norm slack as :math:`z = z_f + p - q`, :math:`w = p + q`.
