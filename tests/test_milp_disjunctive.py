@@ -57,12 +57,12 @@ def test_default_equals_highs_on_the_plain_big_m_model(boxes, N):
 
 @pytest.mark.parametrize("kw", [dict(symmetry=False), dict(propagate=False), dict(split=False), dict(keep_basis=False),
                                 dict(plunge=25), dict(branching="fewest"), dict(eager=False),
-                                dict(persistent=False)])
+                                "first version"])
 def test_each_exact_device_leaves_the_optimum_unchanged(kw):
-    """``persistent=False``: the first version (every node problem rebuilt), without any device."""
+    """``"first version"``: every node problem rebuilt (``benchmarks/_disjunctive_rebuild.py``), no device."""
     pb, R = _example_1(1, 40, 2.0)
     ref = solve_disjunctive(pb, OPT)
-    out = solve_rebuild(pb, OPT) if kw == dict(persistent=False) else solve_disjunctive(pb, OPT, **kw)
+    out = solve_rebuild(pb, OPT) if kw == "first version" else solve_disjunctive(pb, OPT, **kw)
     assert ref.status == out.status == "optimal"
     assert out.objective == pytest.approx(ref.objective, rel=REL)
     assert _outside(out.x[pb.layout.s[0, 1:]], R)
