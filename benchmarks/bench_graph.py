@@ -1,4 +1,4 @@
-"""Time the chapter-6 graph planners (goals from issue 7; printed, never asserted).
+"""Time the chapter-6 graph planners (printed against their goals, never asserted).
 
 1. Bounded Voronoi diagram + extended graph for 1,000 threats (goal < 0.5 s), beside
    one plain scipy Voronoi call on the same sites.

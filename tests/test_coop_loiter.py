@@ -90,7 +90,7 @@ def test_conflict_radius_contains_the_reach_and_the_printed_one_does_not():
     D, r = 4.04, 1.63
     reach = np.sqrt(D**2 + r**2) + r
     assert conflict_radius(1, 1.0, D, r) >= reach
-    assert conflict_radius_printed(1, 1.0, D, r) < reach  # the 7.3 erratum (issue 3)
+    assert conflict_radius_printed(1, 1.0, D, r) < reach  # the 7.3 erratum
     th = np.linspace(0, 2 * np.pi, 3601)
     far = np.max(np.hypot(D + r * np.sin(th), r - r * np.cos(th)))  # circle of the run ending at (D, 0)
     assert far <= conflict_radius(1, 1.0, D, r) + 1e-12
