@@ -36,7 +36,8 @@ from uavtraj.milp import constraints as C
 from uavtraj.milp.fixed import threat_rects
 from uavtraj.milp.rhc import NODE_BUDGET, RhcConfig, _initial_state, plan_receding
 
-from _disjunctive_rebuild import solve_rebuild  # the baseline beside this script
+from _disjunctive_rebuild import solve_rebuild  # the baselines beside this script
+from _rhc_baseline import baseline
 
 THESIS = {(1, 130): 72.468, (3, 155): 652.234, (1, 120): 35.516}
 
@@ -62,6 +63,29 @@ def solve_example_1(boxes: int, N: int, method: str, bigm, limit: float):
     return sol, time.perf_counter() - t0
 
 
+def compare_steps(seconds: float) -> None:
+    """Example 2, Table 4.1 (the registry's node budget), the first ``seconds`` of flight: wall time of
+    ``plan_receding`` with the library's step solver and with the baseline (``_rhc_baseline``), same run."""
+    cfg = RhcConfig.table_4_1(max_time=seconds, node_limit=NODE_BUDGET, stall_time=None)
+    print(f"Example 2 (4.11), Table 4.1, first {seconds:.0f} s of flight, disjunctive steps within {NODE_BUDGET} "
+          f"node LPs: the step solver against its baseline (load average {os.getloadavg()[0]:.2f})")
+    walls, plans = {}, {}
+    for label in ("new", "baseline", "new again"):
+        t0 = time.perf_counter()
+        if label == "baseline":
+            with baseline():
+                res = plan_receding(example_2(), cfg, progress=False)
+        else:
+            res = plan_receding(example_2(), cfg, progress=False)
+        walls[label], plans[label] = time.perf_counter() - t0, res
+        print(f"  {label:9s} wall {walls[label]:7.1f} s  statuses {res.counts()}")
+    new = min(walls["new"], walls["new again"])
+    same = all(np.array_equal(plans[k].positions, plans["baseline"].positions)
+               and list(plans[k].step_status) == list(plans["baseline"].step_status) for k in ("new", "new again"))
+    print(f"  new / baseline = {new / walls['baseline']:.2f} (best of the two new runs); plans identical: {same}; "
+          f"load average {os.getloadavg()[0]:.2f}")
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--limit", type=float, default=600.0, help="time limit per fixed-horizon solve [s]")
@@ -70,8 +94,16 @@ def main() -> None:
     p.add_argument("--only-three", action="store_true", help="only the three-box case")
     p.add_argument("--skip-highs", action="store_true", help="skip HiGHS' MILP solver (minutes per case)")
     p.add_argument("--skip-ex2", action="store_true", help="skip Example 2")
+    p.add_argument("--ex2-compare", type=float, default=600.0,
+                   help="simulated time of the Example 2 step-solver comparison with the baseline [s] (0: skip)")
+    p.add_argument("--only-compare", action="store_true", help="only the Example 2 step-solver comparison")
     args = p.parse_args()
     print(f"load average at start: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
+    if args.ex2_compare > 0:
+        compare_steps(args.ex2_compare)
+    if args.only_compare:
+        print(f"load average at the end: {os.getloadavg()[0]:.2f}")
+        return
     cases = ([] if args.only_three else [(1, 130)]) + ([] if args.skip_three else [(3, 155)])
     for boxes, N in cases:
         print(f"\nExample 1, {'one box' if boxes == 1 else 'three boxes'}, N = {N} (thesis {THESIS[(boxes, N)]:.1f} s "

@@ -219,3 +219,46 @@ def test_highs_instances_print_nothing_and_use_the_public_api():
     for mod in (hm, nm, dm):
         src = open(mod.__file__, encoding="utf-8").read()
         assert "_core" not in src and "_Highs" not in src
+
+
+def test_row_low_is_the_min_of_row_range():
+    from uavtraj.milp.model import Disjunction
+
+    rng = np.random.default_rng(3)
+    G, K, L, n = 6, 4, 3, 10
+    cols = rng.integers(0, n, (G, K, L))
+    vals = rng.normal(size=(G, K, L))
+    lb = rng.uniform(-5, 0, n)
+    ub = lb + rng.uniform(0, 5, n)
+    for reach in (None, (rng.normal(size=(G, K)), rng.normal(size=(G, K)) + 3)):
+        d = Disjunction("box", cols, vals, rng.normal(size=(G, K)), reach=reach)
+        assert np.array_equal(d.row_low(lb, ub), d.row_range(lb, ub)[0])
+
+
+def test_possible_answers_follow_the_node_and_the_base_bounds():
+    """The kept answers of Propagator.possible are those of a fresh computation, also after the base
+    bounds it shares with the search are tightened in place (as the symmetry cut does)."""
+    from benchmarks._rhc_baseline import BaselinePropagator
+    from uavtraj.milp._propagation import Propagator
+
+    pb, _ = _example_1(1, 30, 2.0)
+    pb.add(C.min_speed(pb.layout, np.array([100.0]), 8))         # rows on the velocity columns
+    fams = pb.disjunctions
+    lb, ub = pb.base.lb.copy(), pb.base.ub.copy()
+    prop = Propagator(pb, fams, lb, ub)
+    fresh = BaselinePropagator(pb, fams, lb, ub)
+    plo, phi = prop.root()
+    first = prop.possible(plo, phi)
+    assert prop.possible(plo, phi) is first                      # kept
+    phi2 = phi.copy()
+    phi2[0, 5:, 1] = plo[0, 5:, 1] + 1.0                          # a node with tighter y bounds
+    tight = prop.possible(plo, phi2)
+    assert any(not np.array_equal(a, b) for a, b in zip(tight, first))
+    for a, b in zip(tight, fresh.possible(plo, phi2)):
+        assert np.array_equal(a, b)
+    j, k = int(pb.layout.s[0, 10, 2]), int(pb.layout.s[0, 10, 3])
+    lb[[j, k]], ub[[j, k]] = -1.0, 1.0                            # the base bounds change in place: v = 0 at step 10
+    changed = prop.possible(plo, phi)
+    assert any(not np.array_equal(a, b) for a, b in zip(changed, first))   # a stale answer would be caught
+    for a, b in zip(changed, fresh.possible(plo, phi)):
+        assert np.array_equal(a, b)

@@ -11,6 +11,9 @@ import numpy as np
 
 __all__ = ["Propagator"]
 
+#: Answers of :meth:`Propagator.possible` kept (the oldest goes first).
+_MEMO = 8
+
 
 class Propagator:
     r"""Position bounds implied by forced single-coordinate rows, carried along each vehicle's path.
@@ -41,6 +44,7 @@ class Propagator:
 
         lay = problem.layout
         self.lb, self.ub = lb, ub
+        self._memo: dict[tuple, list[np.ndarray]] = {}
         self.pcols = lay.s[..., :2]                               # (NV, N+1, 2)
         rlb, rub = reach_bounds(problem.s0, problem.N, problem.dt, problem.v_max, problem.a_max,
                                 n_speed=problem.n_speed, n_accel=problem.n_accel)
@@ -103,13 +107,26 @@ class Propagator:
         plo[p, :, c] = np.maximum(plo[p, :, c], value + np.where(self.steps >= i, Plo - Plo[i], Phi - Phi[i]))
 
     def possible(self, plo: np.ndarray, phi: np.ndarray) -> list[np.ndarray]:
-        """Per family, (G, K): alternatives whose row can hold within the node's bounds."""
+        """Per family, (G, K): alternatives whose row can hold within the node's bounds.
+
+        The search asks again for a node it has seen (settling, classifying, branching);
+        the last few answers are kept, keyed by the node's bounds and the base bounds
+        (which a symmetry cut may tighten), so an answer is always that of the bounds given.
+        The returned arrays are shared: callers must not modify them.
+        """
+        key = (plo.tobytes(), phi.tobytes(), self.lb.tobytes(), self.ub.tobytes())
+        hit = self._memo.get(key)
+        if hit is not None:
+            return hit
         lb, ub = self.lb.copy(), self.ub.copy()
         lb[self.pcols], ub[self.pcols] = plo, phi
         out = []
         for d in self.fams:
-            lo, _ = d.row_range(lb, ub)
+            lo = d.row_low(lb, ub)
             lo = lo + (np.minimum(d.m_coef, 0.0) if d.m_slot is not None else 0.0)
             out.append(lo - d.rhs <= 1e-9)
+        if len(self._memo) >= _MEMO:
+            self._memo.pop(next(iter(self._memo)))
+        self._memo[key] = out
         return out
 

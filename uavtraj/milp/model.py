@@ -54,7 +54,7 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
@@ -167,6 +167,13 @@ class Disjunction:
         if self.reach is not None:
             lo, hi = np.maximum(lo, self.reach[0]), np.minimum(hi, self.reach[1])
         return lo, hi
+
+    def row_low(self, lb: np.ndarray, ub: np.ndarray) -> np.ndarray:
+        """The min of :meth:`row_range` alone, (G, K) (the same arithmetic, half the work)."""
+        lo_z, hi_z = lb[self.cols], ub[self.cols]
+        a = self.vals
+        lo = np.sum(np.minimum(a * lo_z, a * hi_z), axis=-1)
+        return np.maximum(lo, self.reach[0]) if self.reach is not None else lo
 
     def violation(self, x: np.ndarray, m: np.ndarray | None = None) -> np.ndarray:
         """``a.z + c m - beta`` at model point ``x`` (soft variables at ``m``, default best) -> (G, K)."""
