@@ -5,7 +5,7 @@ prints a table.  See :mod:`derivations._core` for the record format.
 """
 
 from ._book import derivations_markdown, errata_markdown, summary_markdown
-from ._core import STATUSES, Verdict, all_verdicts, topic_modules
+from ._core import STATUSES, Verdict, all_verdicts, cached_verdicts, topic_modules
 
-__all__ = ["STATUSES", "Verdict", "all_verdicts", "topic_modules", "derivations_markdown", "errata_markdown",
+__all__ = ["STATUSES", "Verdict", "all_verdicts", "cached_verdicts", "topic_modules", "derivations_markdown", "errata_markdown",
            "summary_markdown"]

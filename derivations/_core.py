@@ -2,7 +2,8 @@
 
 A topic module (any module of this package whose name does not start with ``_``)
 exposes ``check() -> list[Verdict]``.  :func:`all_verdicts` imports every topic module
-and concatenates their verdicts.
+and concatenates their verdicts; :func:`cached_verdicts` keeps them on disk, keyed by the
+code they come from (the book's three pages that show them read one computation).
 """
 
 from __future__ import annotations
@@ -12,7 +13,7 @@ import pkgutil
 from dataclasses import asdict, dataclass
 from typing import Any
 
-__all__ = ["Verdict", "STATUSES", "all_verdicts", "topic_modules"]
+__all__ = ["Verdict", "STATUSES", "all_verdicts", "cached_verdicts", "topic_modules"]
 
 #: ``confirmed``: the printed equation follows from its premises.
 #: ``erratum``: it does not; ``derived`` holds the correct form.
@@ -76,4 +77,31 @@ def all_verdicts() -> list[Verdict]:
             continue
         for v in check():
             out.append(v if v.topic else Verdict(**{**v.to_json(), "topic": mod.__name__.split(".")[-1]}))
+    return out
+
+
+def cached_verdicts() -> list[Verdict]:
+    """:func:`all_verdicts`, read from the result cache of :mod:`uavtraj.reproduce` when computed before.
+
+    The entry is keyed by the SHA-256 of the source of ``derivations`` and ``uavtraj``
+    (whose code some verdicts check) and the SymPy version, so any change to either
+    recomputes; it is written through a temporary file and ``os.replace``.
+    """
+    import hashlib
+    import json
+
+    import sympy
+
+    from uavtraj._atomic import atomic_write
+    from uavtraj.reproduce._cache import cache_dir, code_fingerprint
+
+    key = hashlib.sha256(f"{code_fingerprint()}|{sympy.__version__}".encode()).hexdigest()[:20]
+    path = cache_dir() / "derivations" / f"verdicts-{key}.json"
+    try:
+        return [Verdict(**v) for v in json.loads(path.read_text(encoding="utf-8"))]
+    except (OSError, ValueError, TypeError):   # no entry yet, or a damaged one: compute
+        pass
+    out = all_verdicts()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write(path, json.dumps([v.to_json() for v in out]))
     return out

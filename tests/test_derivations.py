@@ -21,6 +21,12 @@ def verdicts():
     return derivations.all_verdicts()
 
 
+def test_cached_verdicts_equal_a_fresh_computation(verdicts):
+    """The book's pages read the verdicts from the cache: they must be those of the code as it is."""
+    assert derivations.cached_verdicts() == verdicts
+    assert derivations.cached_verdicts() == verdicts          # the second read comes from the entry
+
+
 def _claims():
     out = []
     for mod in derivations.topic_modules():

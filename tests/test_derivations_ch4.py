@@ -27,7 +27,7 @@ def test_chapter_4_verdicts_are_what_we_found():
 def test_chapter_4_appears_on_the_errata_page():
     import derivations
 
-    md = derivations.errata_markdown(derivations.all_verdicts())
+    md = derivations.errata_markdown(derivations.cached_verdicts())
     for eq in ("4.3.6", "4.4.10", "4.7.20", "4.12.37", "4.11 (Example 2, fig. 4.9)"):
         assert eq in md
 
