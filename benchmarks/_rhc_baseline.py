@@ -1,8 +1,8 @@
-"""The receding-horizon step solver before the node-answer memo: the baseline of ``bench_milp.py``.
+"""The receding-horizon step solver before the speed-up: the baseline of ``bench_milp.py``.
 
-Inside :func:`baseline`, :mod:`uavtraj.milp.disjunctive` searches as it did before the
-speed-up: :meth:`Propagator.possible` recomputes every answer from :meth:`row_range`
-(both interval ends) and a violation goes through :meth:`Disjunction.violation`. The search
+Inside :func:`baseline`, :mod:`uavtraj.milp.disjunctive` searches as it did before:
+:meth:`Propagator.possible` recomputes every answer from :meth:`row_range` (both interval
+ends), and :meth:`Disjunction.violation` recomputes the soft term at every call. The search
 explores the same nodes with the same LPs, so a plan made inside it must equal the plan
 made outside it (``bench_milp.py`` checks that).
 """
@@ -15,6 +15,7 @@ import numpy as np
 
 from uavtraj.milp import disjunctive
 from uavtraj.milp._propagation import Propagator
+from uavtraj.milp.model import Disjunction
 
 
 class BaselinePropagator(Propagator):
@@ -31,13 +32,20 @@ class BaselinePropagator(Propagator):
         return out
 
 
+def _violation(self: Disjunction, x: np.ndarray, m: np.ndarray | None = None) -> np.ndarray:
+    """:meth:`Disjunction.violation` computing the best soft values and their term at each call."""
+    if m is None and self.m_slot is not None:
+        m = self.m_best()
+    lin = np.sum(self.vals * x[self.cols], axis=-1)
+    return lin + (self._m_term(m) if m is not None else 0.0) - self.rhs
+
+
 @contextmanager
 def baseline():
     """Run the disjunctive search (and so every receding-horizon step) as the baseline does."""
-    saved = disjunctive.Propagator, disjunctive._Search._violation
-    disjunctive.Propagator = BaselinePropagator
-    disjunctive._Search._violation = lambda self, f, x: self.fams[f].violation(x)
+    saved = disjunctive.Propagator, Disjunction.violation
+    disjunctive.Propagator, Disjunction.violation = BaselinePropagator, _violation
     try:
         yield
     finally:
-        disjunctive.Propagator, disjunctive._Search._violation = saved
+        disjunctive.Propagator, Disjunction.violation = saved

@@ -122,9 +122,7 @@ class Propagator:
         lb[self.pcols], ub[self.pcols] = plo, phi
         out = []
         for d in self.fams:
-            lo = d.row_low(lb, ub)
-            lo = lo + (np.minimum(d.m_coef, 0.0) if d.m_slot is not None else 0.0)
-            out.append(lo - d.rhs <= 1e-9)
+            out.append(d.row_floor(lb, ub) - d.rhs <= 1e-9)
         if len(self._memo) >= _MEMO:
             self._memo.pop(next(iter(self._memo)))
         self._memo[key] = out

@@ -262,8 +262,6 @@ class _Search:
         self.fams = problem.disjunctions
         self.lb, self.ub = problem.base.lb.copy(), problem.base.ub.copy()
         self.trivial = [d.always_satisfied(self.lb, self.ub) for d in self.fams]
-        # the soft term of each family's violation at its best soft values (a constant of the search)
-        self._soft = [d._m_term(d.m_best()) if d.m_slot is not None else 0.0 for d in self.fams]
         self.lp = NodeLp(problem, self.fams, self.trivial, options, split=devices.split, drop_redundant=devices.split)
         self.prop = Propagator(problem, self.fams, self.lb, self.ub)
         self.cert = _Certificate(options)
@@ -360,7 +358,7 @@ class _Search:
         poss0 = self.prop.possible(root[1], root[2])
         done = {(f, g) for (f, g, _) in root[0]}
         for f, d in enumerate(self.fams):
-            viol = self._violation(f, start)
+            viol = d.violation(start)
             bad = np.flatnonzero((np.min(viol, axis=1) > self.tol) & ~self.trivial[f])
             for g in bad:
                 if (f, int(g)) in done:
@@ -412,11 +410,6 @@ class _Search:
             return None
         return f, g
 
-    def _violation(self, f: int, x: np.ndarray) -> np.ndarray:
-        """``Disjunction.violation(x)`` of family ``f`` (soft variables at their best), (G, K)."""
-        d = self.fams[f]
-        return np.sum(d.vals * x[d.cols], axis=-1) + self._soft[f] - d.rhs
-
     def _worst(self, x: np.ndarray, forced_groups: set, poss=None) -> tuple[int, int, float]:
         """(family, group, violation) of the free group to branch on, or (-1, -1, 0).
 
@@ -425,7 +418,7 @@ class _Search:
         most violated)."""
         best, key = (-1, -1, 0.0), (-np.inf, -np.inf)
         for f, d in enumerate(self.fams):
-            v = np.min(self._violation(f, x), axis=1)
+            v = np.min(d.violation(x), axis=1)
             v[self.trivial[f]] = -np.inf
             for (ff, g) in forced_groups:
                 if ff == f:
@@ -482,7 +475,7 @@ class _Search:
     # -- branching ----------------------------------------------------------------------
     def _children(self, forced: tuple, plo, phi, x: np.ndarray, f: int, g: int) -> list[tuple]:
         """One settled child ``(forced, plo, phi)`` per possible alternative of group ``g``, closest first."""
-        viol = self._violation(f, x)[g]
+        viol = self.fams[f].violation(x)[g]
         allowed = self.prop.possible(plo, phi)[f][g] if self.dev.propagate else self.allowed_at_root[f][g]
         kids = []
         for k in np.argsort(viol):

@@ -55,6 +55,7 @@ Examples
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 import scipy.sparse as sp
@@ -151,6 +152,13 @@ class Disjunction:
         """Best value of each soft variable, (G, S): 1 for a reward, 0 for a penalty."""
         return (self.m_cost < 0).astype(float)
 
+    @cached_property
+    def _best_term(self) -> np.ndarray | float:
+        """``c_k m_{s(k)}`` at the best soft values, (G, K); 0.0 for a hard disjunction.
+
+        Computed once: the fields are set at construction and never reassigned."""
+        return self._m_term(self.m_best()) if self.m_slot is not None else 0.0
+
     def _m_term(self, m: np.ndarray) -> np.ndarray:
         """``c_k m_{s(k)}`` for soft values ``m`` (G, S) -> (G, K)."""
         if self.m_slot is None:
@@ -175,12 +183,19 @@ class Disjunction:
         lo = np.sum(np.minimum(a * lo_z, a * hi_z), axis=-1)
         return np.maximum(lo, self.reach[0]) if self.reach is not None else lo
 
+    def row_floor(self, lb: np.ndarray, ub: np.ndarray) -> np.ndarray:
+        """Smallest value of ``a.z + c m`` over the bounds, soft variables free in [0, 1] -> (G, K).
+
+        A row whose floor exceeds ``beta`` cannot hold (see :meth:`never_satisfied`)."""
+        lo = self.row_low(lb, ub)
+        if self.m_slot is None:
+            return lo
+        return lo + np.where(self.m_slot >= 0, np.minimum(self.m_coef, 0.0), 0.0)
+
     def violation(self, x: np.ndarray, m: np.ndarray | None = None) -> np.ndarray:
         """``a.z + c m - beta`` at model point ``x`` (soft variables at ``m``, default best) -> (G, K)."""
-        if m is None and self.m_slot is not None:
-            m = self.m_best()
         lin = np.sum(self.vals * x[self.cols], axis=-1)
-        return lin + (self._m_term(m) if m is not None else 0.0) - self.rhs
+        return lin + (self._best_term if m is None else self._m_term(m)) - self.rhs
 
     def satisfied(self, x: np.ndarray, tol: float = 1e-6) -> np.ndarray:
         """Whether each group holds at ``x`` with its soft variables at their best values -> (G,)."""
@@ -189,8 +204,7 @@ class Disjunction:
     def always_satisfied(self, lb: np.ndarray, ub: np.ndarray, tol: float = 0.0) -> np.ndarray:
         """Groups that hold for every ``z`` in the bounds (at best soft values): never needed -> (G,)."""
         _, hi = self.row_range(lb, ub)
-        best = self._m_term(self.m_best()) if self.m_slot is not None else 0.0
-        return np.any(hi + best - self.rhs <= tol, axis=1)
+        return np.any(hi + self._best_term - self.rhs <= tol, axis=1)
 
     def never_satisfied(self, lb: np.ndarray, ub: np.ndarray, tol: float = 1e-9) -> np.ndarray:
         """Groups none of whose rows can hold for any ``z`` in the bounds (soft variables free) -> (G,).
@@ -199,10 +213,7 @@ class Disjunction:
         smallest value exceeds its right-hand side by more than ``tol`` (the threshold at
         which :meth:`MilpBuilder.add_disjunction` fixes a binary at 1).
         """
-        lo, _ = self.row_range(lb, ub)
-        if self.m_slot is not None:
-            lo = lo + np.where(self.m_slot >= 0, np.minimum(self.m_coef, 0.0), 0.0)
-        return np.all(lo - self.rhs > tol, axis=1)
+        return np.all(self.row_floor(lb, ub) - self.rhs > tol, axis=1)
 
     def take(self, groups: np.ndarray) -> "Disjunction":
         """The sub-family of the given groups (int indices or a boolean mask)."""
