@@ -265,12 +265,12 @@ def table_6_1(profile: str) -> Result:
         status, cause = "differs", f"not every method is in the study yet (missing: {', '.join(missing)})"
     elif finite and float(np.mean(finite)) >= 0.0:
         status, cause = "approximate", (
-            f"a qualitative ranking: {len(taus)} of {len(rows)} rows measured from our runs on unprinted scenarios, "
-            f"Kendall's tau against the printed order {tau_txt}; fast computation is timed, the other "
+            f"a qualitative ranking: {len(taus)} of {len(rows)} rows measured from the study's runs on unprinted "
+            f"scenarios, Kendall's tau against the printed order {tau_txt}; fast computation is timed, the other "
             f"{len(rows) - len(taus) - 1} kept as printed")
     else:
-        status, cause = "differs", ("the rankings measured from our runs disagree with the printed ones more often "
-                                    f"than they agree (Kendall's tau {tau_txt})")
+        status, cause = "differs", ("the rankings measured from the study's runs disagree with the printed ones more "
+                                    f"often than they agree (Kendall's tau {tau_txt})")
     return Result("table-6.1", "Summarised comparison of the five methods (ranked from the measurements)", rows,
                   notes, status, data=data, cause=cause)
 
@@ -387,12 +387,14 @@ def _hundred_fig(target: str):
             notes.append("The claim cannot be checked before every method it names is in the study.")
             cause = f"not checkable yet: the claim '{claim}' names a method not in the study"
         elif not holds:
-            notes.append(f"The thesis' statement does not hold in our runs: {claim}.")
-            cause = f"the thesis' claim '{claim}' does not hold in our {n} runs ({_evidence(target, data, present)})"
+            notes.append(f"The thesis' statement does not hold in the study's runs: {claim}.")
+            cause = (f"the thesis' claim '{claim}' does not hold in the study's {n} runs "
+                     f"({_evidence(target, data, present)})")
         else:
-            notes.append("The thesis prints these as plots without numbers; its statement about them holds in ours.")
-            cause = (f"the thesis prints the plot only, on unprinted scenarios; its claim '{claim}' holds in our {n} "
-                     f"runs ({_evidence(target, data, present)})")
+            notes.append("The thesis prints these as plots without numbers; its statement about them holds in the "
+                         "study's runs.")
+            cause = (f"the thesis prints the plot only, on unprinted scenarios; its claim '{claim}' holds in the "
+                     f"study's {n} runs ({_evidence(target, data, present)})")
         return Result(target, title, rows, notes, status, data=data, cause=cause)
 
     return f
