@@ -188,9 +188,12 @@ class Disjunction:
 
         A row whose floor exceeds ``beta`` cannot hold (see :meth:`never_satisfied`)."""
         lo = self.row_low(lb, ub)
-        if self.m_slot is None:
-            return lo
-        return lo + np.where(self.m_slot >= 0, np.minimum(self.m_coef, 0.0), 0.0)
+        return lo if self.m_slot is None else lo + self._floor_term
+
+    @cached_property
+    def _floor_term(self) -> np.ndarray:
+        """Smallest ``c_k m_{s(k)}`` over ``m`` in [0, 1], (G, K) (soft disjunctions; computed once)."""
+        return np.where(self.m_slot >= 0, np.minimum(self.m_coef, 0.0), 0.0)
 
     def violation(self, x: np.ndarray, m: np.ndarray | None = None) -> np.ndarray:
         """``a.z + c m - beta`` at model point ``x`` (soft variables at ``m``, default best) -> (G, K)."""
