@@ -14,6 +14,8 @@ from typing import Any
 import numpy as np
 
 from .._atomic import jsonable
+from .._env import workers
+from .._pool import pmap
 from ..milp.basin import BasinTrap, basin_trap, one_norm_basin, one_norm_distance
 from ..milp.examples import example_1, example_2
 from ..milp.fixed import FixedHorizonConfig, compare_formulations, minimum_horizon, plan_fixed_horizon, threat_rects
@@ -69,19 +71,6 @@ EX12_LATE_AFTER = 1500.0
 #: lets a UAV loiter "in order to find a safe path" (its scenario 24); 4000 s is 1.8 times the
 #: straight 226 km at the minimum speed of 100 m/s.
 EX12_MAX_TIME = 4000.0
-
-
-def _workers() -> int:
-    from .._env import workers
-
-    return workers(2)
-
-
-def _pmap(func, items: list, workers: int) -> list:
-    """Map over spawned worker processes (serial for one worker or one item); order kept."""
-    from .._pool import pmap
-
-    return pmap(func, items, workers)
 
 
 # -- Example 1 -------------------------------------------------------------------------------
@@ -369,7 +358,7 @@ def ex_4_9(profile: str) -> Result:
         tasks = [("plan", 3, n(155), dt, None, nodes), ("search", 3, n(155), dt, None, nodes)] + tasks + \
                 [("plan", 1, n(130), dt, "below", nodes), ("plan", 1, n(130), dt, "above", nodes),
                  ("formulations", 1, 60, 2.0, None, nodes)]
-    res = _pmap(_ex1_task, tasks, _workers() if not quick else 1)
+    res = pmap(_ex1_task, tasks, workers() if not quick else 1)
     rows: list[dict[str, Any]] = []
     data: dict[str, Any] = {"v_max": 300.0, "a_max": 10.0}
     names = {(1, n(120)): "one120", (1, n(130)): "one130", (3, n(155)): "three"}
@@ -648,7 +637,7 @@ def ex_4_11(profile: str) -> Result:
     # UAV1 alone with the printed cost, every step solved by HiGHS to its gap (no other UAV, no budget)
     ctg_cfg = replace(cfg, cost_to_go="visibility", max_time=EX2_MAX_TIME)
     alone_cfg = replace(cfg, node_limit=None, method="highs")
-    res, alone, ctg = _pmap(_ex2_task, [("fleet", cfg), ("alone", alone_cfg), ("fleet", ctg_cfg)], _workers())
+    res, alone, ctg = pmap(_ex2_task, [("fleet", cfg), ("alone", alone_cfg), ("fleet", ctg_cfg)], workers())
     rects = threat_rects(sc, cfg.box_scale)
     look = max(v.v_max for v in sc.vehicles) * cfg.horizon * cfg.dt / 1000.0   # [km] a plan can fly
     ends = _end_basins(sc, res, rects)
@@ -766,7 +755,7 @@ def ex_4_12(profile: str) -> Result:
     tasks: list[tuple] = [("three", mv_cfg), ("three", replace(mv_cfg, cost_to_go="visibility"))]
     tasks += [(i, seed, dt, EX12_MAX_TIME, nodes, ctg) for ctg in ("none", "visibility") for i in range(n)]
     t0 = time.perf_counter()
-    mv, ctg, *res_all = _pmap(_ex12_task, tasks, _workers())
+    mv, ctg, *res_all = pmap(_ex12_task, tasks, workers())
     wall = time.perf_counter() - t0
     arr = _dynamic_arrays(res_all[:n])
     ctg_arr = _dynamic_arrays(res_all[n:])
