@@ -225,26 +225,21 @@ def test_study_targets_agree_with_their_records():
 def test_no_study_status_rests_on_a_measured_time(monkeypatch):
     """The study's targets give the same rows (bar timing columns), notes, status and cause when every
     measured computation time is replaced by other values: a loaded machine cannot flip a verdict."""
+    from tests.test_determinism import _facts
     from uavtraj import reproduce
     from uavtraj.reproduce import ch6_study
-    from uavtraj.reproduce._registry import get
 
     data = dict(ch6_study._arrays("quick"))
     timed = [k for k in data if reproduce.is_timing(k)]
     assert any(k.startswith("peak_waypoint_time_") for k in timed) and any(k.startswith("total_compute_time_")
                                                                            for k in timed)
 
-    def strip(res):
-        js = res.to_json()
-        js["rows"] = [{k: v for k, v in r.items() if not reproduce.is_timing(k)} for r in js["rows"]]
-        return js
-
     ids = ["table-6.1", "fig-6.18", "fig-6.19", "fig-6.20", "fig-6.21", "fig-6.22"]
-    before = {t: strip(get(t).func("quick")) for t in ids}
+    before = {t: _facts(reproduce.get(t).func("quick").to_json()) for t in ids}
     rng = np.random.default_rng(7)
     shuffled = {k: (rng.permutation(np.asarray(v)) * rng.uniform(0.1, 10.0) if np.ndim(v) else v)
                 for k, v in data.items() if k in timed}
     assert any(not np.array_equal(shuffled[k], data[k]) for k in shuffled)
     monkeypatch.setattr(ch6_study, "_arrays", lambda profile: {**data, **shuffled})
     for t in ids:
-        assert strip(get(t).func("quick")) == before[t], t
+        assert _facts(reproduce.get(t).func("quick").to_json()) == before[t], t
