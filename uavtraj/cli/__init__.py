@@ -16,7 +16,8 @@ so a failed write leaves the old file as it was.
 Each subcommand is a module of this package with an ``add_parser(sub)`` function
 (:mod:`~uavtraj.cli.scenario`, :mod:`~uavtraj.cli.risk_map`, :mod:`~uavtraj.cli.reproduce`,
 :mod:`~uavtraj.cli.study`, :mod:`~uavtraj.cli.voronoi`, :mod:`~uavtraj.cli.probabilistic`,
-:mod:`~uavtraj.cli.ocp`, :mod:`~uavtraj.cli.coop`, :mod:`~uavtraj.cli.milp`); what they share
+:mod:`~uavtraj.cli.ocp`, :mod:`~uavtraj.cli.coop`, :mod:`~uavtraj.cli.milp`,
+:mod:`~uavtraj.cli.export`); what they share
 (:class:`Num`, the output-path checks) is in :mod:`uavtraj.cli._args`.  The planner packages
 never import this package.
 
@@ -32,6 +33,7 @@ Examples
     uavtraj probabilistic s23.toml --threshold 0.01 --json
     uavtraj ocp two-radar --start 0,0 --goal 20,0 --radar 5,5 --radar 15,-5
     uavtraj coop --example mission.toml && uavtraj coop mission.toml
+    uavtraj export plan.json --format qgc-plan --origin 52.62,-1.12,120 --altitude 150 -o plan.plan
 """
 
 from __future__ import annotations
@@ -42,7 +44,7 @@ import sys
 from typing import Any, Callable, Sequence
 
 from ..errors import Interrupted, UavtrajError
-from . import coop, milp, ocp, probabilistic, reproduce, risk_map, scenario, study, voronoi
+from . import coop, export, milp, ocp, probabilistic, reproduce, risk_map, scenario, study, voronoi
 from ._args import SEED, Num, Parser, UsageError
 
 __all__ = ["main", "build_parser", "Num", "SEED", "EXIT_OK", "EXIT_NOT_MET", "EXIT_BAD_INPUT", "EXIT_INTERRUPTED"]
@@ -57,7 +59,7 @@ EXIT_BAD_INPUT = 2
 EXIT_INTERRUPTED = 130
 
 #: The subcommands, in the order of ``uavtraj --help``.
-_COMMANDS = (scenario, risk_map, reproduce, study, voronoi, probabilistic, ocp, coop, milp)
+_COMMANDS = (scenario, risk_map, reproduce, study, voronoi, probabilistic, ocp, coop, milp, export)
 
 
 def build_parser() -> argparse.ArgumentParser:
