@@ -23,8 +23,8 @@ import uavtraj
 from uavtraj.cli import Num, build_parser, main
 from uavtraj.scenario import random_scenario, save_scenario
 
-#: A valid command line per leaf subcommand; ``{S}`` is a valid scenario file, ``{D}`` an empty
-#: output directory.  A bad value of one option is appended to it.
+#: A valid command line per leaf subcommand; ``{S}`` is a valid scenario file, ``{P}`` a valid plan
+#: JSON file, ``{D}`` an empty output directory.  A bad value of one option is appended to it.
 BASE: dict[tuple[str, ...], list[str]] = {
     ("scenario", "validate"): ["{S}"],
     ("scenario", "random"): ["--seed", "1", "-o", "{D}/new.toml"],
@@ -38,10 +38,11 @@ BASE: dict[tuple[str, ...], list[str]] = {
     ("coop",): ["{S}"],
     ("milp", "rhc"): ["{S}", "-o", "{D}/new.json"],
     ("milp", "fixed"): ["{S}", "-o", "{D}/new.json", "-N", "10"],
+    ("export",): ["{P}", "--format", "geojson", "-o", "{D}/new.geojson"],
 }
 
-#: Leaf subcommands that read a scenario file as their first positional argument.
-SCENARIO_READERS = [k for k, v in BASE.items() if v[:1] == ["{S}"]]
+#: Leaf subcommands that read a scenario file (or a plan file) as their first positional argument.
+SCENARIO_READERS = [k for k, v in BASE.items() if v[:1] in (["{S}"], ["{P}"])]
 
 
 def _leaves(parser: argparse.ArgumentParser, path: tuple[str, ...] = ()):
@@ -80,9 +81,12 @@ def _numeric_cases():
 
 @pytest.fixture
 def work(tmp_path):
-    """A directory with a valid scenario ``s.toml`` and an empty output directory ``out``."""
+    """A directory with a valid scenario ``s.toml``, a plan ``p.json`` and an empty output directory ``out``."""
     s = tmp_path / "s.toml"
     save_scenario(random_scenario("comparison", 3), s)
+    plan = {"waypoints": [[0.0, 0.0], [5.0, 1.0], [10.0, 0.0]], "origin": {"lat": 47.0, "lon": 8.0, "alt": 400.0},
+            "threats": [{"name": "r", "position": [5.0, 5.0], "range": 2.0}]}
+    (tmp_path / "p.json").write_text(json.dumps(plan))
     out = tmp_path / "out"
     out.mkdir()
     return tmp_path, s, out
@@ -92,8 +96,9 @@ def _snapshot(root: Path) -> dict[str, bytes]:
     return {str(p.relative_to(root)): (p.read_bytes() if p.is_file() else b"<dir>") for p in sorted(root.rglob("*"))}
 
 
-def _argv(path, base, s, out, extra=()):
-    return [*path, *(a.replace("{S}", str(s)).replace("{D}", str(out)) for a in base), *extra]
+def _argv(path, base, s, out, extra=(), p=None):
+    p = s.parent / "p.json" if p is None else p
+    return [*path, *(a.replace("{S}", str(s)).replace("{P}", str(p)).replace("{D}", str(out)) for a in base), *extra]
 
 
 def _assert_one_line_exit_2(code: int, err: str, needle: str | None = None) -> None:
@@ -163,7 +168,7 @@ def test_unreadable_scenario_file(work, capsys, path, kind):
     root, s, out = work
     bad = _write_bad_scenario(root, kind)
     before = _snapshot(root)
-    code = main(_argv(path, BASE[path], bad, out))
+    code = main(_argv(path, BASE[path], bad, out, p=bad))
     _, err = capsys.readouterr()
     _assert_one_line_exit_2(code, err, bad.name)
     assert _snapshot(root) == before
@@ -328,7 +333,7 @@ def test_failed_write_keeps_the_old_file_under_ulimit(work):
              limit_bytes=len(old) + 1)
     _assert_one_line_exit_2(p.returncode, p.stderr, "prev.png")
     assert prev.read_bytes() == old
-    assert sorted(x.name for x in root.iterdir()) == ["out", "prev.png", "s.toml"]
+    assert sorted(x.name for x in root.iterdir()) == ["out", "p.json", "prev.png", "s.toml"]
 
 
 @pytest.mark.parametrize("fail_at", ["write", "replace"])
@@ -356,7 +361,7 @@ def test_failed_write_keeps_the_old_file(work, capsys, monkeypatch, fail_at):
     _, err = capsys.readouterr()
     _assert_one_line_exit_2(code, err, "s.toml")
     assert s.read_bytes() == old
-    assert sorted(x.name for x in root.iterdir()) == ["out", "s.toml"]
+    assert sorted(x.name for x in root.iterdir()) == ["out", "p.json", "s.toml"]
 
 
 def test_every_library_write_goes_through_atomic():

@@ -45,9 +45,11 @@ SUFFIXES = {"mavlink-wpl": (".waypoints", ".txt", ".mission"), "qgc-plan": (".pl
 
 @dataclass(frozen=True)
 class PathReport:
-    """What thinning did to one path: counts, tolerance [m] and the true deviations [m]."""
+    """What thinning did to one path: counts, the kept waypoint indices, tolerance [m] and the
+    true deviations [m]."""
 
     name: str
+    indices: tuple[int, ...]
     before: int
     after: int
     tolerance_m: float
@@ -159,7 +161,7 @@ def export_plan(doc: Any, fmt: str, origin: Origin | str | None = None, max_wayp
     for p in chosen:
         t = thin(p.waypoints, max_waypoints=max_waypoints, tolerance_m=tolerance_m, keep=p.keep)
         geo.append(to_geo_path(p, frame, altitude_m, indices=t.indices))
-        reports.append(PathReport(p.name, len(p.waypoints), len(t.indices), t.tolerance_m, t.deviation_m,
+        reports.append(PathReport(p.name, tuple(int(i) for i in t.indices), len(p.waypoints), len(t.indices), t.tolerance_m, t.deviation_m,
                                   t.vertical_deviation_m))
     threats = [to_geo_threat(t, frame) for t in plan.threats]
     home = (org.lat, org.lon, org.alt)

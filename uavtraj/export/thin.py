@@ -161,7 +161,7 @@ def _check(path_km: Any, max_waypoints: Any, tolerance_m: Any, keep: Iterable[An
         ks.add(int(k))
     K = np.asarray(sorted(ks), dtype=int)
     if len(K) > max_waypoints:
-        raise ScenarioError(f"= {max_waypoints} is less than the {len(K)} waypoints that must be kept "
+        raise ScenarioError(f"a maximum of {max_waypoints} waypoints is less than the {len(K)} that must be kept "
                             "(start, goal and keep indices)", "max_waypoints")
     return P * 1000.0, K
 
@@ -199,7 +199,7 @@ def thin(path_km: Any, max_waypoints: int = 300, tolerance_m: float | None = Non
         tol = float(tolerance_m)
         kept = _thin_at(P, K, tol)
         if len(kept) > max_waypoints:
-            raise ScenarioError(f"tolerance {tol:g} m leaves {len(kept)} waypoints, more than max_waypoints = "
+            raise ScenarioError(f"tolerance {tol:g} m leaves {len(kept)} waypoints, more than the maximum of "
                                 f"{max_waypoints}; raise either, or leave the tolerance out to find it",
                                 "tolerance_m")
     else:
