@@ -13,7 +13,7 @@ Any of them may carry ``"origin": {"lat", "lon", "alt"}`` [deg, deg, m AMSL] and
 
 >>> plan = read_plan({"waypoints": [[0, 0], [1, 2]], "method": "voronoi"})
 >>> [(p.name, p.waypoints.shape, p.keep) for p in plan.paths], plan.origin
-([('voronoi', (2, 2), (0, 1)), None]
+([('voronoi', (2, 2), (0, 1))], None)
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ import math
 import numbers
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any, Mapping
 
 import numpy as np
 
