@@ -95,7 +95,7 @@ def select_paths(plan: Plan, vehicle: int | str | None, fmt: str) -> tuple[PlanP
     text = str(vehicle).strip()
     if isinstance(vehicle, int) and not isinstance(vehicle, bool) or text.isdigit():
         i = int(text)
-        if i < len(names):
+        if 0 <= i < len(names):
             return (plan.paths[i],)
     raise ScenarioError(f"no vehicle {vehicle!r}; the plan has {', '.join(map(repr, names))} "
                         f"(or an index 0..{len(names) - 1})", "--vehicle")
