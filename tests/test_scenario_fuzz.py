@@ -140,11 +140,13 @@ def test_a_field_of_the_wrong_kind(tmp_path_factory, base, suffix, pick, wrong):
 def _allowed_keys(path) -> set[str] | None:
     """The keys a table at ``path`` may hold (None: not checked by the loader)."""
     if path == ():
-        return {"format", "name", "seed", "area", "threats", "vehicles", "meta"}
+        return {"format", "name", "seed", "origin", "area", "threats", "vehicles", "meta"}
     if path == ("area",):
         return {f.name for f in fields(Area)}
-    if len(path) == 2 and path[0] in ("threats", "vehicles"):
-        return {f.name for f in fields(Threat if path[0] == "threats" else Vehicle)}
+    if len(path) == 2 and path[0] == "threats":  # lat/lon/alt in place of position, not the remembered form
+        return {f.name for f in fields(Threat)} - {"geo"} | {"lat", "lon", "alt"}
+    if len(path) == 2 and path[0] == "vehicles":
+        return {f.name for f in fields(Vehicle)} - {"start_geo", "goal_geo", "targets_geo"}
     if path == ("meta",):
         return set(META_KEYS)
     return None

@@ -4,6 +4,46 @@ Units (the whole library): positions and ranges in kilometres [km], time in seco
 [s], vehicle speeds in metres per second [m/s] and accelerations in [m/s^2] (SI, as
 the thesis prints them), angles in radians [rad].  Planners convert at their edges.
 
+Geodetic scenarios
+------------------
+A scenario may be anchored on the Earth by an ``[origin]`` table (``lat``, ``lon`` [deg
+WGS-84], ``alt`` [m above mean sea level], :class:`~uavtraj.geodesy.Origin`).  The local
+frame is then the azimuthal equidistant projection centred on the origin
+(:class:`~uavtraj.geodesy.LocalFrame`: x east, y north [km], z [km] above the origin's
+altitude), and points may be given by latitude and longitude instead of km:
+
+* a threat by the keys ``lat``, ``lon`` [deg] and optionally ``alt`` [m AMSL] in place
+  of ``position``;
+* a vehicle's ``start``, ``goal`` and each entry of ``targets`` by a table
+  ``{lat = ..., lon = ..., alt = ...}`` in place of the list ``[x, y, z]`` (``alt`` [m
+  AMSL] optional; a point in km and a table may be mixed in one ``targets`` list).
+
+Without ``alt`` a point is at the origin's altitude (z = 0).  The area stays in local km.
+:func:`load_scenario` converts every geodetic point, so ``threats[i].position``,
+``vehicles[j].start`` ... are in km and the planners never see degrees; the given form
+is kept on the object (``Threat.geo``, ``Vehicle.start_geo``, ``goal_geo``,
+``targets_geo``, each a :class:`GeoPoint` or None) and :func:`save_scenario` writes
+it back as it was given, so load -> save -> load is exact.  A scenario without an
+origin is read and written as before.  Errors name the field: a latitude outside
+[-90, 90] (``threats[2].lat``), a longitude outside [-180, 180], a ``position`` beside
+``lat``/``lon``, a geodetic point without ``[origin]``, an unknown key of ``[origin]``.
+
+.. code-block:: toml
+
+    [origin]
+    lat = 52.62
+    lon = -1.12
+    alt = 120.0
+
+    [[threats]]
+    lat = 52.70
+    lon = -0.95
+    range = 7.0
+
+    [[vehicles]]
+    start = {lat = 52.45, lon = -1.40, alt = 2120.0}
+    goal = {lat = 52.80, lon = -0.80, alt = 2120.0}
+
 Examples
 --------
 >>> sc = random_scenario("comparison", seed=3)
@@ -26,8 +66,10 @@ from typing import Any, Iterable, Mapping, Sequence
 import numpy as np
 
 from .errors import ScenarioError
+from .geodesy import LocalFrame, Origin
 
 __all__ = [
+    "GeoPoint",
     "Threat",
     "Area",
     "Vehicle",
@@ -238,6 +280,82 @@ def _point(value: Any, name: str, dim: int = 3) -> tuple[float, ...]:
     return tuple(_finite(v, f"{name}[{i}]") for i, v in enumerate(seq))
 
 
+#: The keys of a geodetic point (a threat's, or a table in place of a vehicle's point).
+GEO_KEYS = ("lat", "lon", "alt")
+
+
+@dataclass(frozen=True)
+class GeoPoint:
+    """A point given by latitude and longitude, as a scenario file gave it.
+
+    Parameters
+    ----------
+    lat : float
+        WGS-84 latitude in [-90, 90] [deg].
+    lon : float
+        WGS-84 longitude in [-180, 180] [deg].
+    alt : float or None
+        Altitude [m above mean sea level]; ``None``: the origin's altitude (local z = 0).
+
+    >>> GeoPoint(52.7, -0.95).to_dict()
+    {'lat': 52.7, 'lon': -0.95}
+    """
+
+    lat: float
+    lon: float
+    alt: float | None = None
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "lat", _finite_number(self.lat, "lat", limit=90.0, unit=" [deg]"))
+        object.__setattr__(self, "lon", _finite_number(self.lon, "lon", limit=180.0, unit=" [deg]"))
+        if self.alt is not None:
+            object.__setattr__(self, "alt", _finite_number(self.alt, "alt", limit=SCENARIO_LIMIT, unit=" [m]"))
+
+    def to_dict(self) -> dict[str, float]:
+        """``{"lat", "lon"[, "alt"]}`` [deg, deg, m AMSL]."""
+        d = {"lat": self.lat, "lon": self.lon}
+        if self.alt is not None:
+            d["alt"] = self.alt
+        return d
+
+    @classmethod
+    def from_dict(cls, d: Mapping[str, Any]) -> "GeoPoint":
+        """Build from ``{"lat", "lon"[, "alt"]}``; an unknown or a missing key names the field."""
+        if not isinstance(d, Mapping):
+            raise ScenarioError(f"must be a table {{lat, lon[, alt]}} [deg, deg, m], got {_describe(d)}")
+        unknown = set(d) - set(GEO_KEYS)
+        if unknown:
+            raise ScenarioError(f"unknown keys {sorted(map(str, unknown))}; allowed: {list(GEO_KEYS)}")
+        for k in ("lat", "lon"):
+            if k not in d:
+                raise ScenarioError("missing: a geodetic point needs lat and lon [deg]", k)
+        return cls(d["lat"], d["lon"], d.get("alt"))
+
+    def to_local(self, frame: LocalFrame) -> tuple[float, float, float]:
+        """``(x, y, z)`` [km] in ``frame`` (z = 0 without an altitude)."""
+        x, y, z = frame.to_local(self.lat, self.lon, self.alt)
+        return float(x), float(y), float(z)
+
+
+def _geo_point(value: Any, name: str, frame: LocalFrame | None) -> tuple[tuple[float, ...], GeoPoint]:
+    """A geodetic table at field ``name``: the point in km and the :class:`GeoPoint` as given."""
+    g = _nested(GeoPoint.from_dict, value, name) if name else GeoPoint.from_dict(value)
+    if frame is None:
+        raise ScenarioError("a point given by lat/lon needs an [origin] table in the scenario",
+                            f"{name}.lat" if name else "lat")
+    return g.to_local(frame), g
+
+
+def _check_geo(p: Sequence[float], g: GeoPoint, frame: LocalFrame | None, name: str) -> None:
+    """A point held in km beside its :class:`GeoPoint`: both must name the same place."""
+    if frame is None:
+        raise ScenarioError("given by lat/lon, but the scenario has no origin", f"{name}.lat")
+    q = g.to_local(frame)
+    if max(abs(a - b) for a, b in zip(p, q)) > 1e-9 * max(1.0, *map(abs, q)):
+        raise ScenarioError(f"{tuple(p)} [km] is not where its lat/lon put it, {q} [km] (to move it, "
+                            "drop the geodetic form: geo=None)", name)
+
+
 @dataclass(frozen=True)
 class Threat:
     """A SAM site (radar + launchers), possibly moving, changing range or popping up.
@@ -264,6 +382,9 @@ class Threat:
         Time the site switches on [s] (pop-up threats, ch. 7); 0 means from the start.
     name : str
         Optional label.
+    geo : GeoPoint or None
+        The latitude/longitude the scenario file gave for ``position`` (saved back in that
+        form); ``None``: given in km.  A scenario checks that both name the same place.
     """
 
     position: tuple[float, float, float]
@@ -274,9 +395,12 @@ class Threat:
     range_schedule: tuple[tuple[float, float], ...] = ()
     active_from: float = 0.0
     name: str = ""
+    geo: GeoPoint | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "position", _point(self.position, "position"))
+        if self.geo is not None and not isinstance(self.geo, GeoPoint):
+            raise ScenarioError(f"must be a GeoPoint or None, got {_describe(self.geo)}", "geo")
         object.__setattr__(self, "range", _finite(self.range, "range"))
         object.__setattr__(self, "strength", _finite(self.strength, "strength"))
         object.__setattr__(self, "velocity", _point(self.velocity, "velocity"))
@@ -334,7 +458,8 @@ class Threat:
         return t >= self.active_from
 
     def to_dict(self) -> dict[str, Any]:
-        d: dict[str, Any] = {"position": list(self.position), "range": self.range}
+        d: dict[str, Any] = self.geo.to_dict() if self.geo is not None else {"position": list(self.position)}
+        d["range"] = self.range
         if self.strength != 1.0:
             d["strength"] = self.strength
         d["kind"] = self.kind
@@ -349,8 +474,18 @@ class Threat:
         return d
 
     @classmethod
-    def from_dict(cls, d: Mapping[str, Any]) -> "Threat":
-        return cls(**_known(cls, d))
+    def from_dict(cls, d: Mapping[str, Any], frame: LocalFrame | None = None) -> "Threat":
+        """Inverse of :meth:`to_dict`; ``lat``/``lon``/``alt`` in place of ``position`` need ``frame``."""
+        kw = _known(cls, d, extra=GEO_KEYS, hidden=("geo",))
+        if any(k in kw for k in GEO_KEYS):
+            if "position" in kw:
+                raise ScenarioError("give either position [km] or lat/lon [deg], not both", "position")
+            g = {k: kw.pop(k) for k in GEO_KEYS if k in kw}
+            for k in ("lat", "lon"):
+                if k not in g:
+                    raise ScenarioError("missing: a threat given by lat/lon needs both [deg]", k)
+            kw["position"], kw["geo"] = _geo_point(g, "", frame)
+        return cls(**kw)
 
 
 @dataclass(frozen=True)
@@ -441,6 +576,11 @@ class Vehicle:
         Label, e.g. ``"UAV1"``.
     role : str
         Free label for the vehicle class (``"recognition"``, ``"attack"`` in ch. 7).
+    start_geo, goal_geo : GeoPoint or None
+        The latitude/longitude the scenario file gave for ``start`` / ``goal`` (saved back
+        in that form); ``None``: given in km.
+    targets_geo : tuple of (GeoPoint or None)
+        The same per target; empty when every target is given in km.
 
     Every number is a real number (not a string, not a boolean), finite and of magnitude at
     most :data:`SCENARIO_LIMIT` in its unit.
@@ -457,6 +597,9 @@ class Vehicle:
     heading: float = 0.0
     name: str = ""
     role: str = ""
+    start_geo: GeoPoint | None = None
+    goal_geo: GeoPoint | None = None
+    targets_geo: tuple[GeoPoint | None, ...] = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "start", _point(self.start, "start"))
@@ -466,6 +609,15 @@ class Vehicle:
         object.__setattr__(
             self, "targets", tuple(_point(p, f"targets[{i}]") for i, p in enumerate(self.targets))
         )
+        for name in ("start_geo", "goal_geo"):
+            if getattr(self, name) is not None and not isinstance(getattr(self, name), GeoPoint):
+                raise ScenarioError(f"must be a GeoPoint or None, got {_describe(getattr(self, name))}", name)
+        tg = tuple(self.targets_geo) if _is_sequence(self.targets_geo) else None
+        if tg is None or any(g is not None and not isinstance(g, GeoPoint) for g in tg) or \
+                len(tg) not in (0, len(self.targets)):
+            raise ScenarioError(f"must be empty or one GeoPoint or None per target, got "
+                                f"{_describe(self.targets_geo)}", "targets_geo")
+        object.__setattr__(self, "targets_geo", () if all(g is None for g in tg) else tg)
         _text(self.name, "name")
         _text(self.role, "role")
         for name in ("v_min", "v_max", "a_max", "speed", "heading"):
@@ -491,12 +643,23 @@ class Vehicle:
         """start, targets..., goal [km]."""
         return (self.start, *self.targets, self.goal)
 
+    def geo_points(self) -> tuple[tuple[str, tuple[float, float, float], GeoPoint | None], ...]:
+        """``(field, point [km], GeoPoint or None)`` of the start, each target and the goal."""
+        tg = self.targets_geo or (None,) * len(self.targets)
+        return (("start", self.start, self.start_geo),
+                *((f"targets[{k}]", p, g) for k, (p, g) in enumerate(zip(self.targets, tg))),
+                ("goal", self.goal, self.goal_geo))
+
     def to_dict(self) -> dict[str, Any]:
-        d: dict[str, Any] = {"start": list(self.start), "goal": list(self.goal)}
+        def point(p: Sequence[float], g: GeoPoint | None) -> Any:
+            return list(p) if g is None else g.to_dict()
+
+        d: dict[str, Any] = {"start": point(self.start, self.start_geo), "goal": point(self.goal, self.goal_geo)}
         if self.targets:
-            d["targets"] = [list(p) for p in self.targets]
+            tg = self.targets_geo or (None,) * len(self.targets)
+            d["targets"] = [point(p, g) for p, g in zip(self.targets, tg)]
         for f in fields(self):
-            if f.name in ("start", "goal", "targets"):
+            if f.name in ("start", "goal", "targets") + _VEHICLE_GEO:
                 continue
             v = getattr(self, f.name)
             if v != f.default and v is not None:
@@ -504,8 +667,24 @@ class Vehicle:
         return d
 
     @classmethod
-    def from_dict(cls, d: Mapping[str, Any]) -> "Vehicle":
-        return cls(**_known(cls, d))
+    def from_dict(cls, d: Mapping[str, Any], frame: LocalFrame | None = None) -> "Vehicle":
+        """Inverse of :meth:`to_dict`; a table ``{lat, lon[, alt]}`` in place of a point needs ``frame``."""
+        kw = _known(cls, d, hidden=_VEHICLE_GEO)
+        for name in ("start", "goal"):
+            if isinstance(kw.get(name), Mapping):
+                kw[name], kw[f"{name}_geo"] = _geo_point(kw[name], name, frame)
+        targets = kw.get("targets")
+        if _is_sequence(targets) and any(isinstance(p, Mapping) for p in targets):
+            pts, geos = [], []
+            for k, p in enumerate(targets):
+                q, g = _geo_point(p, f"targets[{k}]", frame) if isinstance(p, Mapping) else (p, None)
+                pts.append(q)
+                geos.append(g)
+            kw["targets"], kw["targets_geo"] = pts, tuple(geos)
+        return cls(**kw)
+
+
+_VEHICLE_GEO = ("start_geo", "goal_geo", "targets_geo")
 
 
 @dataclass(frozen=True)
@@ -589,6 +768,10 @@ class Scenario:
         visiting order of 5.4) and ``coop`` (table, the mission of chapter 7, read by
         :mod:`uavtraj.coop.mission`).  An unknown key is an error, so a misspelt one is
         not silently ignored.
+    origin : Origin or None
+        Geodetic anchor of the local frame (lat, lon [deg], alt [m AMSL]); needed by
+        points given by latitude/longitude (see the module docstring).  ``None``: a
+        scenario in km only.
     """
 
     area: Area = field(default_factory=Area)
@@ -597,6 +780,7 @@ class Scenario:
     name: str = ""
     seed: int | None = None
     meta: Mapping[str, Any] = field(default_factory=dict)
+    origin: Origin | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "threats", tuple(self.threats))
@@ -630,10 +814,15 @@ class Scenario:
             kind, label = META_KEYS[key]
             if not isinstance(value, kind) or isinstance(value, bool):
                 raise ScenarioError(f"must be {label}, got {_describe(value)}", f"meta.{key}")
+        if self.origin is not None and not isinstance(self.origin, Origin):
+            raise ScenarioError(f"must be an Origin or None, got {_describe(self.origin)}", "origin")
+        frame = self.frame
         seen: dict[tuple[float, float, float], int] = {}
         for i, th in enumerate(self.threats):
             if not isinstance(th, Threat):
                 raise ScenarioError(f"must be a Threat, got {type(th).__name__}", f"threats[{i}]")
+            if th.geo is not None:
+                _check_geo(th.position, th.geo, frame, f"threats[{i}].position")
             if th.position in seen:
                 raise ScenarioError(
                     f"duplicate position {th.position} [km], also used by threats[{seen[th.position]}]",
@@ -643,6 +832,9 @@ class Scenario:
         for i, v in enumerate(self.vehicles):
             if not isinstance(v, Vehicle):
                 raise ScenarioError(f"must be a Vehicle, got {type(v).__name__}", f"vehicles[{i}]")
+            for label, p, g in v.geo_points():
+                if g is not None:
+                    _check_geo(p, g, frame, f"vehicles[{i}].{label}")
             for label, p in (("start", v.start), ("goal", v.goal)) + tuple(
                 (f"targets[{k}]", q) for k, q in enumerate(v.targets)
             ):
@@ -655,6 +847,11 @@ class Scenario:
                     )
 
     # -- views ------------------------------------------------------------------------
+    @property
+    def frame(self) -> LocalFrame | None:
+        """The local frame of :attr:`origin` (x east, y north, z up [km]), or None."""
+        return None if self.origin is None else LocalFrame(self.origin)
+
     def threat_arrays(self, t: float = 0.0) -> ThreatArrays:
         """Arrays of the threats active at time ``t`` [s]."""
         return ThreatArrays.from_threats(self.threats, t)
@@ -676,6 +873,8 @@ class Scenario:
             d["name"] = self.name
         if self.seed is not None:
             d["seed"] = self.seed
+        if self.origin is not None:
+            d["origin"] = self.origin.to_dict()
         d["area"] = self.area.to_dict()
         d["threats"] = [t.to_dict() for t in self.threats]
         d["vehicles"] = [v.to_dict() for v in self.vehicles]
@@ -691,7 +890,7 @@ class Scenario:
         fmt = d.get("format", "uavtraj-scenario/1")
         if fmt != "uavtraj-scenario/1":
             raise ScenarioError(f"unknown format {_describe(fmt)}; expected 'uavtraj-scenario/1'", "format")
-        allowed = {"format", "name", "seed", "area", "threats", "vehicles", "meta"}
+        allowed = {"format", "name", "seed", "origin", "area", "threats", "vehicles", "meta"}
         unknown = set(d) - allowed
         if unknown:
             raise ScenarioError(f"unknown keys {sorted(map(str, unknown))}; allowed: {sorted(allowed)}")
@@ -700,20 +899,44 @@ class Scenario:
         for key in ("threats", "vehicles"):
             if not isinstance(d.get(key, []), (list, tuple)):
                 raise ScenarioError(f"must be a list of tables, got {_describe(d[key])}", key)
+        origin = _origin(d["origin"]) if "origin" in d else None
+        frame = None if origin is None else LocalFrame(origin)
         area = _nested(Area.from_dict, d.get("area", {}), "area")
-        threats = [_nested(Threat.from_dict, t, f"threats[{i}]") for i, t in enumerate(d.get("threats", []))]
-        vehicles = [_nested(Vehicle.from_dict, v, f"vehicles[{i}]") for i, v in enumerate(d.get("vehicles", []))]
+        threats = [_nested(lambda t: Threat.from_dict(t, frame), t, f"threats[{i}]")
+                   for i, t in enumerate(d.get("threats", []))]
+        vehicles = [_nested(lambda v: Vehicle.from_dict(v, frame), v, f"vehicles[{i}]")
+                    for i, v in enumerate(d.get("vehicles", []))]
         meta = d.get("meta", {})
         if not isinstance(meta, Mapping):
             raise ScenarioError(f"must be a table, got {_describe(meta)}", "meta")
         return cls(area=area, threats=tuple(threats), vehicles=tuple(vehicles), name=d.get("name", ""),
-                   seed=d.get("seed"), meta=dict(meta))
+                   seed=d.get("seed"), meta=dict(meta), origin=origin)
 
 
-def _known(cls: type, d: Mapping[str, Any]) -> dict[str, Any]:
+def _origin(d: Any) -> Origin:
+    """The ``[origin]`` table: ``lat``, ``lon`` [deg] and ``alt`` [m AMSL]; errors name ``origin.KEY``."""
+    if not isinstance(d, Mapping):
+        raise ScenarioError(f"must be a table {{lat, lon, alt}} [deg, deg, m], got {_describe(d)}", "origin")
+    unknown = set(d) - {"lat", "lon", "alt"}
+    if unknown:
+        raise ScenarioError(f"unknown keys {sorted(map(str, unknown))}; allowed: ['alt', 'lat', 'lon']", "origin")
+    for k in ("lat", "lon"):
+        if k not in d:
+            raise ScenarioError("missing: the origin needs lat and lon [deg] (and alt [m])", f"origin.{k}")
+    lat = _finite_number(d["lat"], "origin.lat", limit=90.0, unit=" [deg]")
+    lon = _finite_number(d["lon"], "origin.lon", limit=180.0, unit=" [deg]")
+    alt = _finite_number(d.get("alt", 0.0), "origin.alt", limit=SCENARIO_LIMIT, unit=" [m]")
+    if abs(lat) > 89.9:
+        raise ScenarioError(f"a local frame at a pole is not supported (|lat| <= 89.9 [deg]), got {lat:g}",
+                            "origin.lat")
+    return Origin(lat, lon, alt)
+
+
+def _known(cls: type, d: Mapping[str, Any], extra: Iterable[str] = (), hidden: Iterable[str] = ()) -> dict[str, Any]:
+    """``d`` as keyword arguments of ``cls``: its fields but ``hidden``, and the keys ``extra``."""
     if not isinstance(d, Mapping):
         raise ScenarioError(f"must be a table/object, got {_describe(d)}")
-    names = {f.name for f in fields(cls)}
+    names = ({f.name for f in fields(cls)} - set(hidden)) | set(extra)
     unknown = set(d) - names
     if unknown:
         raise ScenarioError(f"unknown keys {sorted(map(str, unknown))}; allowed: {sorted(names)}")

@@ -5,7 +5,8 @@
     uavtraj scenario random --kind comparison --seed 23 -o s23.toml
     uavtraj scenario validate s23.toml
 
-``validate`` exits 0 when the file is valid and 2 naming the first bad field otherwise.
+``validate`` exits 0 when the file is valid (its summary shows the geodetic origin, when the
+scenario has one) and 2 naming the first bad field otherwise.
 """
 
 from __future__ import annotations
@@ -23,8 +24,10 @@ def _validate(args: argparse.Namespace) -> int:
 
     sc = load_scenario(args.file)
     nv = len(sc.vehicles)
+    o = sc.origin
+    where = "" if o is None else f", origin {o.lat:g}, {o.lon:g} deg, {o.alt:g} m"
     print(f"{args.file}: valid ({len(sc.threats)} threats, {nv} vehicle{'s' if nv != 1 else ''}, "
-          f"area {sc.area.width:g} x {sc.area.height:g} km)")
+          f"area {sc.area.width:g} x {sc.area.height:g} km{where})")
     return 0
 
 
