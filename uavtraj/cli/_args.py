@@ -10,7 +10,7 @@ from pathlib import Path
 from .._atomic import check_destination, probe
 from ..errors import ScenarioError
 
-__all__ = ["Parser", "UsageError", "Num", "SEED", "writable", "output_dir"]
+__all__ = ["Parser", "UsageError", "Num", "SEED", "ORIGIN", "writable", "output_dir"]
 
 
 class UsageError(Exception):
@@ -80,6 +80,23 @@ class Num:
 
 #: Seeds of the random generators (numpy's default_rng takes any non-negative integer).
 SEED = Num(int, 0, 2**32 - 1)
+
+
+def ORIGIN(text: str):
+    """argparse ``type=`` of ``--origin LAT,LON[,ALT_M]`` [deg, deg, m AMSL] -> :class:`~uavtraj.geodesy.Origin`.
+
+    >>> ORIGIN("52.62,-1.12,120").alt
+    120.0
+    """
+    from ..geodesy import parse_origin
+
+    try:
+        return parse_origin(text)
+    except ScenarioError as e:
+        raise argparse.ArgumentTypeError(str(e)) from None
+
+
+ORIGIN.__name__ = "origin"
 
 
 def output_dir(path: str) -> Path:

@@ -6,6 +6,9 @@
     uavtraj coop mission.toml                      # simulate it; per-UAV table and summary
     uavtraj coop mission.toml --json --out figs/   # the rows as JSON, the figures as PNG
 
+``--json`` adds the plan-JSON keys (CONTRIBUTING.md, "Plan JSON"): ``vehicles`` (each UAV's
+``name``, ``waypoints`` [km] and ``keep``), the scenario's ``threats`` and its ``origin``.
+
 Exit status: 0 when the mission completed (every target location resolved, every UAV
 down), 1 when it ended otherwise (time limit, targets not reached), 2 on bad input.
 """
@@ -17,6 +20,7 @@ import json
 from typing import Any
 
 from ._args import SEED, Num, output_dir, writable
+from ._plan import with_context
 
 __all__ = ["add_parser"]
 
@@ -40,7 +44,8 @@ def _run(args: argparse.Namespace) -> int:
     if not args.scenario:
         raise ScenarioError("give a SCENARIO file (or --example FILE to write one)", "SCENARIO")
     out = output_dir(args.out) if args.out else None
-    spec = mission_from_scenario(load_scenario(args.scenario))
+    sc = load_scenario(args.scenario)
+    spec = mission_from_scenario(sc)
     if args.t_max is not None:
         from dataclasses import replace
 
@@ -49,7 +54,8 @@ def _run(args: argparse.Namespace) -> int:
     rows = res.rows()
     js: dict[str, Any] = {"scenario": str(args.scenario), "completed": res.completed, "rows": rows,
                           "targets": [{k: v for k, v in t.items() if k != "history"} for t in res.targets],
-                          "events": [[a, b] for a, b in res.events]}
+                          "events": [[a, b] for a, b in res.events], "vehicles": _vehicles(res)}
+    with_context(js, sc)
     if args.json:
         print(json.dumps(jsonable(js), indent=2))
     else:
@@ -66,6 +72,15 @@ def _run(args: argparse.Namespace) -> int:
         if not args.json:
             print(f"wrote the figures to {out}/")
     return 0 if res.completed else 1
+
+
+def _vehicles(res: Any) -> list[dict[str, Any]]:
+    """Per UAV: ``name`` and ``waypoints`` (its position at each step while it flies [x, y] [km]);
+    ``keep`` is empty (the simulation records no waypoint as a target's)."""
+    from ._plan import waypoints_json
+
+    return [{"name": str(n), "waypoints": waypoints_json(res.positions[:, j, :], 2), "keep": []}
+            for j, n in enumerate(res.names)]
 
 
 def _print(res: Any) -> None:

@@ -5,6 +5,9 @@
     uavtraj milp rhc s23.toml -o plan.json --preset table-4.2
     uavtraj milp fixed example.toml -o plan.json -N 130
 
+Each vehicle's entry of ``"vehicles"`` has its ``name``, ``waypoints`` [km] and ``keep``, and the
+file has the scenario's ``threats`` and ``origin`` (CONTRIBUTING.md, "Plan JSON").
+
 Bad input (file, scenario, parameters) is a :class:`~uavtraj.errors.ScenarioError`:
 one line on stderr, exit status 2.  Exit status 0 when every planned vehicle reached its
 goal, 1 when the run ended otherwise (infeasible, not reached, the simulated time limit).
@@ -18,6 +21,7 @@ from typing import Any
 from .._atomic import write_json
 from ..errors import ScenarioError
 from ._args import Num, Parser, writable
+from ._plan import vehicle_name, waypoints_json, with_context
 
 __all__ = ["add_parser"]
 
@@ -38,7 +42,10 @@ def _rhc(args: argparse.Namespace) -> int:
         raise ScenarioError(f"no vehicle {args.vehicle}; the scenario has {len(sc.vehicles)}", "--vehicle")
     vehicles = None if args.vehicle is None else [args.vehicle]
     res = plan_receding(sc, cfg, vehicles=vehicles, progress=None if not args.quiet else False)
-    write_json(out, res.to_dict())
+    blob = res.to_dict()
+    for entry in blob["vehicles"]:
+        entry.setdefault("name", vehicle_name(sc, entry["index"]))
+    write_json(out, with_context(blob, sc))
     c = res.counts()
     st = res.solve_times
     print(f"wrote {out}: {res.status}, {len(res.steps)} steps, solve time max {st.max():.3f} s, "
@@ -56,14 +63,15 @@ def _fixed(args: argparse.Namespace) -> int:
     cfg = FixedHorizonConfig(N=args.N, dt=args.dt, time_limit=args.time_limit, node_limit=args.node_limit,
                              boxes=args.boxes, method=args.method)
     pl = plan_fixed_horizon(sc, cfg)
-    write_json(out, _fixed_json(pl, cfg))
+    write_json(out, with_context(_fixed_json(pl, cfg, sc), sc))
     print(f"wrote {out}: {pl.status}, cost {pl.cost:.6g}, {pl.solve_time:.2f} s, reached {pl.reached.tolist()}")
     return 0 if pl.positions is not None and bool(pl.reached.all()) else 1
 
 
-def _fixed_json(pl: Any, cfg: Any) -> dict[str, Any]:
+def _fixed_json(pl: Any, cfg: Any, sc: Any) -> dict[str, Any]:
     """The ``uavtraj-milp-fixed/1`` file of a fixed-horizon plan: status, cost, bound, and each vehicle's
-    times [s], positions [km] and velocities [m/s] when the solve found a plan."""
+    times [s], positions [km] and velocities [m/s] when the solve found a plan, with its ``name``,
+    ``waypoints`` [[x, y], ...] [km] and ``keep`` (none: the plan flies start to goal)."""
     import numpy as np
 
     blob: dict[str, Any] = {"format": "uavtraj-milp-fixed/1", "status": pl.status,
@@ -73,7 +81,9 @@ def _fixed_json(pl: Any, cfg: Any) -> dict[str, Any]:
     if pl.positions is not None:
         blob["vehicles"] = [{"t": (cfg.dt * np.arange(cfg.N + 1)).tolist(), "x": pl.positions[k, :, 0].tolist(),
                              "y": pl.positions[k, :, 1].tolist(), "vx": pl.velocities[k, :, 0].tolist(),
-                             "vy": pl.velocities[k, :, 1].tolist()} for k in range(pl.positions.shape[0])]
+                             "vy": pl.velocities[k, :, 1].tolist(), "name": vehicle_name(sc, k),
+                             "waypoints": waypoints_json(pl.positions[k], 2), "keep": []}
+                            for k in range(pl.positions.shape[0])]
     return blob
 
 

@@ -6,6 +6,11 @@
     uavtraj ocp two-radar --start 0,0 --goal 20,0 --radar 5,5 --radar 15,-5 [--strength 2 --strength 1]
                           [--q1 1e-4] [--max-length 40] [-n 200] [--json]
 
+``two-radar --json`` prints the plan with the plan-JSON keys (CONTRIBUTING.md, "Plan JSON"):
+``waypoints`` [[x, y], ...] [km], ``threats`` (the radars, named ``radar1``, ``radar2``, ...,
+with ``"range": null`` -- a point radar of chapter 3 has a strength, no range) and, with
+``--origin LAT,LON[,ALT_M]``, ``origin``.
+
 Bad input is reported in one line with exit status 2.  ``two-radar`` exits 0 when IPOPT
 found a minimiser, 1 when it ran and found none (a geometry without a minimiser in its
 passing class, an unbounded detour, a path through a radar, a solver failure).
@@ -19,7 +24,7 @@ import math
 from typing import Any
 
 from ..errors import ScenarioError
-from ._args import Num, Parser
+from ._args import ORIGIN, Num, Parser
 
 __all__ = ["add_parser", "COORD_MAX"]
 
@@ -77,6 +82,13 @@ def _two(args: argparse.Namespace) -> int:
                        "add --max-length or --q1")
     if args.points:
         out["points"] = sol.points.tolist()
+    if args.json:
+        from ._plan import waypoints_json, with_context
+
+        out["waypoints"] = waypoints_json(sol.points, 2)
+        with_context(out, None, origin=args.origin, threats=[
+            {"name": f"radar{i + 1}", "position": [float(x), float(y)], "range": None, "strength": float(s)}
+            for i, ((x, y), s) in enumerate(zip(radars, strengths))])
     _emit(out, args.json)
     return 0 if ok and sol.status == "optimal" else 1
 
@@ -115,5 +127,7 @@ def add_parser(sub: Any) -> None:
     t.add_argument("-n", type=Num(int, 4, 20_000), default=200, help="segments")
     t.add_argument("--speed", type=Num(float, 0, 1e6, lo_open=True), default=1.0, help="[km per time unit]")
     t.add_argument("--points", action="store_true", help="also print the path")
+    t.add_argument("--origin", type=ORIGIN, default=None, metavar="LAT,LON[,ALT_M]",
+                   help="geodetic origin of the local frame [deg, deg, m AMSL], written to the --json plan")
     t.add_argument("--json", action="store_true")
     t.set_defaults(func=_two)

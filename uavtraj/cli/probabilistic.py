@@ -6,6 +6,11 @@
     uavtraj probabilistic s23.toml --mode 3d --lines 8 --json
     uavtraj probabilistic s23.toml --mode constrained --strategy HCCM --dt 10 -o path.json
 
+``--json`` prints one summary per vehicle and ``-o`` writes one full result per vehicle, each
+with the plan-JSON keys (CONTRIBUTING.md, "Plan JSON"): ``waypoints`` (the path [km]; the
+number of computed waypoints is ``n_waypoints``), ``name``, ``keep``, ``threats`` and
+``origin``.
+
 Bad input (unreadable scenario, invalid parameter) -> one line on stderr, exit 2 (raised
 as :class:`~uavtraj.errors.ScenarioError` and reported by :func:`uavtraj.cli.main`);
 a run that ends with ``max_steps`` or ``blocked`` is a result with that status, exit 1;
@@ -71,6 +76,21 @@ def _params(args: argparse.Namespace):
     return DiscParams(**kw)
 
 
+def _plan_item(d: dict[str, Any], r: Any, sc: Any, vehicle: int, mode: str) -> dict[str, Any]:
+    """One vehicle's item of the plan JSON (CONTRIBUTING.md, "Plan JSON").
+
+    ``waypoints`` becomes the path ``[[x, y], ...]`` ([x, y, z] in mode 3d) [km]; the
+    count it held moves to ``n_waypoints``.  Added: ``name``, ``keep`` (the waypoints at
+    which a target was reached, the goal excepted), ``threats`` and ``origin``.
+    """
+    from ._plan import vehicle_name, waypoints_json, with_context
+
+    keep = [i for i in r.target_waypoints() if 0 < i < len(r.waypoints) - 1]
+    d.update({"n_waypoints": d["waypoints"], "waypoints": waypoints_json(r.waypoints, 3 if mode == "3d" else 2),
+              "name": vehicle_name(sc, vehicle), "keep": keep})
+    return with_context(d, sc)
+
+
 def _run(args: argparse.Namespace) -> int:
     from .._atomic import write_json
     from ..errors import ScenarioError
@@ -97,14 +117,15 @@ def _run(args: argparse.Namespace) -> int:
                    else plan(sc, 0, params=params)]
     else:
         results = plan_team(sc, params=params, strategy=args.strategy)
+    index = [args.vehicle] if args.vehicle is not None else list(range(len(results)))
     if out is not None:
-        write_json(out, [r.to_dict() for r in results])
+        write_json(out, [_plan_item(r.to_dict(), r, sc, j, args.mode) for r, j in zip(results, index)])
     if args.json:
-        print(json.dumps([r.summary() for r in results], indent=2))
+        print(json.dumps([_plan_item(r.summary(), r, sc, j, args.mode) for r, j in zip(results, index)], indent=2))
     else:
         for i, r in enumerate(results):
             s = r.summary()
-            print(f"vehicle {args.vehicle if args.vehicle is not None else i}: {s['method']} {s['status']} "
+            print(f"vehicle {index[i]}: {s['method']} {s['status']} "
                   f"({s['reached_targets']} targets), {s['waypoints']} waypoints, {s['distance']:.1f} km, "
                   f"average risk {s['average_risk']:.4f}, peak {s['peak_risk']:.4f}, "
                   f"{1e3 * s['time_per_waypoint']:.3f} ms/waypoint (median)")

@@ -6,6 +6,9 @@
     uavtraj voronoi s23.toml --length-bound 120 --json
     uavtraj voronoi s23.toml --method visibility --sides 32
 
+``--json`` prints the plan with its ``waypoints`` [x, y, z] [km], the scenario's ``threats``
+and its ``origin`` (CONTRIBUTING.md, "Plan JSON").
+
 Exit status 0 when a path was found (status ``optimal``), 1 when the planner ran and found
 none (infeasible length bound, no path), 2 on bad input.
 """
@@ -17,6 +20,7 @@ import json
 from typing import Any
 
 from ._args import SEED, Num, writable
+from ._plan import with_context
 
 __all__ = ["add_parser"]
 
@@ -40,7 +44,7 @@ def _run(args: argparse.Namespace) -> int:
     else:
         plan = voronoi_plan(sc, args.vehicle, rule=args.rule, k=args.k, refine=not args.no_refine,
                             length_bound=args.length_bound, n_fictitious=args.fictitious, seed=args.seed)
-    js = plan.to_json()
+    js = with_context(plan.to_json(), sc)
     if args.json:
         print(json.dumps(js, indent=2))
     else:

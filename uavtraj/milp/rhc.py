@@ -420,7 +420,13 @@ class RhcResult:
         return {k: st.count(k) for k in STEP_STATUSES}
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-able summary with the trajectories (km, m/s, s)."""
+        """JSON-able summary with the trajectories (km, m/s, s).
+
+        Each vehicle's entry holds its samples ``t`` [s], ``x``, ``y`` [km], ``vx``, ``vy``
+        [m/s], and the same path as ``waypoints`` ``[[x, y], ...]`` [km] with ``keep``
+        (indices of waypoints a thinning step must keep besides the first and the last:
+        none, the receding-horizon plan flies start to goal).
+        """
         out = {
             "format": "uavtraj-rhc/1",
             "status": self.status,
@@ -449,6 +455,8 @@ class RhcResult:
                 "y": self.positions[j, :n, 1].round(6).tolist(),
                 "vx": self.velocities[j, :n, 0].round(4).tolist(),
                 "vy": self.velocities[j, :n, 1].round(4).tolist(),
+                "waypoints": self.positions[j, :n, :2].round(6).tolist(),
+                "keep": [],
             })
         return out
 

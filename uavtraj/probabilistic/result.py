@@ -127,6 +127,14 @@ class PlanResult:
         """Whether the whole mission was flown."""
         return self.status == "reached"
 
+    def target_waypoints(self) -> list[int]:
+        """Indices of the waypoints at which a target (or the goal, the last) was reached, in order.
+
+        A waypoint that reached several targets at once is listed once.
+        """
+        return [i for i in range(len(self.leg) - 1) if self.leg[i + 1] != self.leg[i]] + \
+            ([len(self.leg) - 1] if self.reached else [])
+
     def legs(self) -> list[dict[str, Any]]:
         """Per target: waypoints, distance [km] and average risk of the leg flown to it."""
         out = []
