@@ -346,10 +346,10 @@ def _geo_point(value: Any, name: str, frame: LocalFrame | None) -> tuple[tuple[f
     return g.to_local(frame), g
 
 
-def _check_geo(p: Sequence[float], g: GeoPoint, frame: LocalFrame | None, name: str) -> None:
-    """A point held in km beside its :class:`GeoPoint`: both must name the same place."""
+def _check_geo(p: Sequence[float], g: GeoPoint, frame: LocalFrame | None, name: str, geo_name: str) -> None:
+    """A point ``name`` held in km beside its :class:`GeoPoint` (field ``geo_name``): both must name one place."""
     if frame is None:
-        raise ScenarioError("given by lat/lon, but the scenario has no origin", f"{name}.lat")
+        raise ScenarioError("given by lat/lon, but the scenario has no origin", f"{geo_name}.lat")
     q = g.to_local(frame)
     if max(abs(a - b) for a, b in zip(p, q)) > 1e-9 * max(1.0, *map(abs, q)):
         raise ScenarioError(f"{tuple(p)} [km] is not where its lat/lon put it, {q} [km] (to move it, "
@@ -822,7 +822,7 @@ class Scenario:
             if not isinstance(th, Threat):
                 raise ScenarioError(f"must be a Threat, got {type(th).__name__}", f"threats[{i}]")
             if th.geo is not None:
-                _check_geo(th.position, th.geo, frame, f"threats[{i}].position")
+                _check_geo(th.position, th.geo, frame, f"threats[{i}].position", f"threats[{i}]")
             if th.position in seen:
                 raise ScenarioError(
                     f"duplicate position {th.position} [km], also used by threats[{seen[th.position]}]",
@@ -834,7 +834,7 @@ class Scenario:
                 raise ScenarioError(f"must be a Vehicle, got {type(v).__name__}", f"vehicles[{i}]")
             for label, p, g in v.geo_points():
                 if g is not None:
-                    _check_geo(p, g, frame, f"vehicles[{i}].{label}")
+                    _check_geo(p, g, frame, f"vehicles[{i}].{label}", f"vehicles[{i}].{label}")
             for label, p in (("start", v.start), ("goal", v.goal)) + tuple(
                 (f"targets[{k}]", q) for k, q in enumerate(v.targets)
             ):
