@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import subprocess
 import sys
 
@@ -86,3 +87,89 @@ def test_console_script_exit_status(tmp_path):
     save_scenario(random_scenario("comparison", 3), f)
     p = subprocess.run([sys.executable, "-m", "uavtraj.cli", "scenario", "validate", str(f)], capture_output=True, text=True)
     assert p.returncode == 0
+
+
+# -- plan JSON (CONTRIBUTING.md, "Plan JSON"): waypoints [km], threats and the origin -----------------------
+def _check_context(js, expected):
+    """``threats`` in km as the Geod oracle puts them, and the scenario's ``origin``."""
+    assert js["origin"] == expected["origin"]
+    assert [t["name"] for t in js["threats"]] == ["SAM-A", "threats[1]"]
+    assert [t["range"] for t in js["threats"]] == [5.0, 3.0]
+    for t, want in zip(js["threats"], expected["threats"]):
+        assert t["position"] == pytest.approx(want, abs=1e-6)
+
+
+def test_voronoi_json_has_the_plan_keys(geo_scenario, capsys):
+    path, expected = geo_scenario
+    code, out, _ = run(capsys, "voronoi", str(path), "--json")
+    js = json.loads(out)
+    assert code == 0 and {"method", "status", "risk", "length"} <= set(js)  # the keys it had stay
+    _check_context(js, expected)
+    W = js["waypoints"]
+    assert len(W) >= 2 and all(len(p) == 3 for p in W)
+    assert W[0] == pytest.approx(expected["start"], abs=1e-6) and W[-1] == pytest.approx(expected["goal"], abs=1e-6)
+
+
+def test_milp_rhc_json_has_per_vehicle_waypoints(geo_scenario, tmp_path, capsys):
+    path, expected = geo_scenario
+    out = tmp_path / "r.json"
+    code, _, _ = run(capsys, "milp", "rhc", str(path), "-o", str(out), "--max-time", "6", "--horizon", "3",
+                     "--preset", "table-4.1", "--boundaries", "none", "--quiet")
+    js = json.loads(out.read_text())
+    assert code == 1 and js["status"] == "not_reached" and "waypoints" not in js
+    _check_context(js, expected)
+    (v,) = js["vehicles"]
+    assert v["name"] == "UAV1" and v["keep"] == [] and {"x", "y", "t", "index"} <= set(v)
+    assert len(v["waypoints"]) == len(v["t"]) >= 2 and all(len(p) == 2 for p in v["waypoints"])
+    assert v["waypoints"] == [[x, y] for x, y in zip(v["x"], v["y"])]
+    assert v["waypoints"][0] == pytest.approx(expected["start"][:2], abs=1e-6)
+
+
+def test_milp_fixed_json_has_per_vehicle_waypoints(geo_scenario, tmp_path, capsys):
+    path, expected = geo_scenario
+    out = tmp_path / "f.json"
+    run(capsys, "milp", "fixed", str(path), "-o", str(out), "-N", "6", "--dt", "10")
+    js = json.loads(out.read_text())
+    assert js["format"] == "uavtraj-milp-fixed/1" and js["status"] == "optimal"
+    _check_context(js, expected)
+    (v,) = js["vehicles"]
+    assert v["name"] == "UAV1" and v["keep"] == [] and len(v["waypoints"]) == 7
+    assert v["waypoints"] == [[x, y] for x, y in zip(v["x"], v["y"])]
+    assert v["waypoints"][0] == pytest.approx(expected["start"][:2], abs=1e-6)
+
+
+def test_plan_json_without_origin_has_no_origin_key(tmp_path, capsys):
+    f = tmp_path / "s.toml"
+    sc = random_scenario("comparison", 23)
+    save_scenario(sc, f)
+    code, out, _ = run(capsys, "voronoi", str(f), "--json")
+    js = json.loads(out)
+    assert code == 0 and "origin" not in js
+    assert [t["position"] for t in js["threats"]] == [list(t.position) for t in sc.threats]
+    assert [t["range"] for t in js["threats"]] == [t.range for t in sc.threats]
+
+
+def test_coop_json_has_per_vehicle_waypoints(tmp_path, capsys):
+    from uavtraj.geodesy import Origin
+    from uavtraj.scenario import Area, Scenario, Threat, Vehicle
+
+    vs = (Vehicle((10, 5, 2), (10, 5, 2), speed=200, heading=1.5707963267948966, name="R1", role="recognition"),
+          Vehicle((35, 5, 2), (35, 5, 2), speed=200, heading=1.5707963267948966, name="A1", role="attack"))
+    m = {"targets": [{"position": [20, 50], "present": True}], "trajectory": {"dt": 10.0, "horizon": 3},
+         "path": {"n_fictitious": 8}, "t_max": 60.0, "seed": 3}
+    sc = Scenario(Area(0, 70, 0, 70, 0, 10), (Threat((35, 35, 0), 7.0, name="S1"),), vs, meta={"coop": m},
+                  origin=Origin(-12.5, -77.0, 3000.0))
+    path = save_scenario(sc, tmp_path / "coop.toml")
+    code, out, _ = run(capsys, "coop", str(path), "--json")
+    js = json.loads(out)
+    assert code == 1 and {"rows", "targets", "events", "completed"} <= set(js)
+    assert js["origin"] == {"lat": -12.5, "lon": -77.0, "alt": 3000.0}
+    assert js["threats"] == [{"name": "S1", "position": [35.0, 35.0, 0.0], "range": 7.0}]
+    assert [v["name"] for v in js["vehicles"]] == ["R1", "A1"]
+    for v, start in zip(js["vehicles"], ([10.0, 5.0], [35.0, 5.0])):
+        assert v["keep"] == [] and len(v["waypoints"]) == 7  # 60 s in 10 s steps
+        assert v["waypoints"][0] == start
+        steps = [((b[0] - a[0]) ** 2 + (b[1] - a[1]) ** 2) ** 0.5 for a, b in zip(v["waypoints"], v["waypoints"][1:])]
+        # in km and in order: each 10 s step flies between v_min = 100 m/s and v_max = 300 m/s, the latter
+        # up to the circumradius of the 16-sided speed polygon of the MILP, v_max / cos(pi / 16)
+        assert all(1.0 - 1e-6 <= s <= 3.0 / math.cos(math.pi / 16) + 1e-6 for s in steps), steps

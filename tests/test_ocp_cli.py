@@ -28,6 +28,22 @@ def test_two_radar(capsys):
     assert code == 0 and js["minimiser"] and js["class"] == "between" and 2 * js["exposure"] < 0.0217
 
 
+def test_two_radar_plan_json(capsys):
+    argv = ["ocp", "two-radar", "--start", "0,0", "--goal", "20,0", "--radar", "5,5", "--radar", "15,-5",
+            "--strength", "2", "--strength", "1", "-n", "60", "--json", "--points"]
+    code, out, _ = run(capsys, *argv, "--origin=-45.0,-179.8,10")
+    js = json.loads(out)
+    assert code == 0 and js["origin"] == {"lat": -45.0, "lon": -179.8, "alt": 10.0}
+    assert js["waypoints"] == js["points"] and len(js["waypoints"]) == 61
+    assert js["waypoints"][0] == [0.0, 0.0] and js["waypoints"][-1] == pytest.approx([20.0, 0.0], abs=1e-9)
+    assert js["threats"] == [{"name": "radar1", "position": [5.0, 5.0], "range": None, "strength": 2.0},
+                             {"name": "radar2", "position": [15.0, -5.0], "range": None, "strength": 1.0}]
+    code, out, _ = run(capsys, *argv)
+    assert code == 0 and "origin" not in json.loads(out)
+    code, _, err = run(capsys, *argv, "--origin", "95,0")
+    assert code == 2 and "--origin" in err and len(err.strip().splitlines()) == 1
+
+
 @pytest.mark.parametrize("argv", [
     ("ocp", "single-radar", "--r0", "1", "--rf", "1", "--theta-f", "70"),
     ("ocp", "single-radar", "--r0", "0", "--rf", "1", "--theta-f", "30"),

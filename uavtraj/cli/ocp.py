@@ -128,6 +128,7 @@ def add_parser(sub: Any) -> None:
     t.add_argument("--speed", type=Num(float, 0, 1e6, lo_open=True), default=1.0, help="[km per time unit]")
     t.add_argument("--points", action="store_true", help="also print the path")
     t.add_argument("--origin", type=ORIGIN, default=None, metavar="LAT,LON[,ALT_M]",
-                   help="geodetic origin of the local frame [deg, deg, m AMSL], written to the --json plan")
+                   help="geodetic origin of the local frame [deg, deg, m AMSL], written to the --json plan "
+                        "(a negative latitude needs the form --origin=-33.9,151.2)")
     t.add_argument("--json", action="store_true")
     t.set_defaults(func=_two)
