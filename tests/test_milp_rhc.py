@@ -46,6 +46,10 @@ def test_reaches_the_goal_round_a_box_and_records_every_step():
     js = res.to_dict()
     json.dumps(js, allow_nan=False)
     assert js["vehicles"][0]["reached"] and js["format"] == "uavtraj-rhc/1"
+    v = js["vehicles"][0]  # the plan-JSON path: the samples up to the arrival, [x, y] [km]
+    n = len(v["t"])
+    np.testing.assert_allclose(v["waypoints"], res.positions[0, :n, :2], rtol=0, atol=1e-6)
+    assert v["keep"] == [] and np.hypot(*np.subtract(v["waypoints"][-1], sc.vehicles[0].goal[:2])) < 1.0
 
 
 def test_the_same_input_gives_the_same_plan():

@@ -2,7 +2,8 @@
 
 Four kinds of damage, each on real scenarios the project writes (a random comparison
 scenario, the quick chapter-7 mission with its ``meta.coop``, the moving/shrinking threats
-of 5.7 and a table-5.2 mission with targets and ``meta.order``), as TOML and as JSON:
+of 5.7, a table-5.2 mission with targets and ``meta.order``, and a geodetic scenario with
+an ``[origin]`` and points by latitude/longitude), as TOML and as JSON:
 random bytes, a valid file cut short, one field replaced by a value of the wrong kind,
 and an extra key.  A wrong kind outside ``meta.coop`` (which the mission reader checks)
 must be an error, and so must an unknown key.  The CLI turns every such error into
@@ -33,13 +34,23 @@ SUFFIXES = (".toml", ".json")
 WRONG = ("27", "", True, False, [1.0], [], {"a": 1.0}, math.nan, math.inf, -math.inf, 1e300, -1e300, 10**30, None)
 
 
+#: A scenario with an origin and points given by latitude/longitude (and one in km).
+GEODETIC = {"format": "uavtraj-scenario/1", "origin": {"lat": -33.9, "lon": 151.2, "alt": 50.0},
+            "area": {"xmin": -100.0, "xmax": 100.0, "ymin": -100.0, "ymax": 100.0, "zmin": 0.0, "zmax": 20.0},
+            "threats": [{"lat": -33.7, "lon": 151.4, "alt": 550.0, "range": 7.0, "kind": "short"},
+                        {"position": [10.0, -20.0, 0.0], "range": 5.0, "kind": "short"}],
+            "vehicles": [{"start": {"lat": -34.2, "lon": 150.9, "alt": 2050.0}, "goal": [50.0, 50.0, 2.0],
+                          "targets": [{"lat": -33.9, "lon": 151.3}, [0.0, 10.0, 1.0]]}]}
+N_BASES = 5
+
+
 @lru_cache(maxsize=1)
 def bases() -> tuple[dict, ...]:
     from uavtraj.coop.mission import default_mission
     from uavtraj.probabilistic.scenarios import dynamic_5_7_scenario, table_5_2_scenario
 
     scs = (random_scenario("comparison", 3), default_mission("quick"), dynamic_5_7_scenario(), table_5_2_scenario(2))
-    return tuple(sc.to_dict() for sc in scs)
+    return tuple(sc.to_dict() for sc in scs) + (GEODETIC,)
 
 
 def _dump(d, suffix: str) -> str:
@@ -110,7 +121,7 @@ def test_random_bytes(tmp_path_factory, data, suffix):
 
 
 @FUZZ
-@given(base=st.integers(0, 3), suffix=st.sampled_from(SUFFIXES), cut=st.floats(0.0, 1.0))
+@given(base=st.integers(0, N_BASES - 1), suffix=st.sampled_from(SUFFIXES), cut=st.floats(0.0, 1.0))
 def test_truncated_files(tmp_path_factory, base, suffix, cut):
     text = _dump(bases()[base], suffix)
     k = int(cut * len(text))
@@ -120,7 +131,7 @@ def test_truncated_files(tmp_path_factory, base, suffix, cut):
 
 
 @FUZZ
-@given(base=st.integers(0, 3), suffix=st.sampled_from(SUFFIXES), pick=st.integers(0, 10**6),
+@given(base=st.integers(0, N_BASES - 1), suffix=st.sampled_from(SUFFIXES), pick=st.integers(0, 10**6),
        wrong=st.sampled_from(WRONG))
 def test_a_field_of_the_wrong_kind(tmp_path_factory, base, suffix, pick, wrong):
     d = _copy(bases()[base])
@@ -149,11 +160,14 @@ def _allowed_keys(path) -> set[str] | None:
         return {f.name for f in fields(Vehicle)} - {"start_geo", "goal_geo", "targets_geo"}
     if path == ("meta",):
         return set(META_KEYS)
+    if path == ("origin",) or (len(path) == 3 and path[0] == "vehicles" and path[2] in ("start", "goal")) or \
+            (len(path) == 4 and path[0] == "vehicles" and path[2] == "targets"):
+        return {"lat", "lon", "alt"}  # a geodetic point
     return None
 
 
 @FUZZ
-@given(base=st.integers(0, 3), suffix=st.sampled_from(SUFFIXES), pick=st.integers(0, 10**6),
+@given(base=st.integers(0, N_BASES - 1), suffix=st.sampled_from(SUFFIXES), pick=st.integers(0, 10**6),
        key=st.text(min_size=1, max_size=8), value=st.sampled_from((1.0, "x", [1.0], {"a": 1.0})))
 def test_an_extra_key(tmp_path_factory, base, suffix, pick, key, value):
     d = _copy(bases()[base])
@@ -225,7 +239,7 @@ def test_specific_messages(tmp_path):
 
 
 @FUZZ
-@given(base=st.integers(0, 3), pick=st.integers(0, 10**6), wrong=st.sampled_from(WRONG[:-1]))
+@given(base=st.integers(0, N_BASES - 1), pick=st.integers(0, 10**6), wrong=st.sampled_from(WRONG[:-1]))
 def test_cli_on_wrong_kinds(tmp_path_factory, capsys, base, pick, wrong):
     d = _copy(bases()[base])
     paths = list(_paths(d))
