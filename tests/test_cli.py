@@ -173,3 +173,47 @@ def test_coop_json_has_per_vehicle_waypoints(tmp_path, capsys):
         # in km and in order: each 10 s step flies between v_min = 100 m/s and v_max = 300 m/s, the latter
         # up to the circumradius of the 16-sided speed polygon of the MILP, v_max / cos(pi / 16)
         assert all(1.0 - 1e-6 <= s <= 3.0 / math.cos(math.pi / 16) + 1e-6 for s in steps), steps
+
+
+def test_every_planner_json_reads_as_a_plan_and_exports(geo_scenario, tmp_path, capsys):
+    """The export's reader takes each planner command's output as it is, with the scenario's origin and threats;
+    the GeoJSON map puts the first waypoint where ``Geod.fwd`` from the origin puts the scenario's start."""
+    from pyproj import Geod
+
+    from uavtraj.export.plan import load_plan
+    from uavtraj.geodesy import Origin
+
+    path, expected = geo_scenario
+    outs = {}
+    code, so, _ = run(capsys, "voronoi", str(path), "--json")
+    outs["voronoi"] = so
+    run(capsys, "probabilistic", str(path), "--step", "2", "-o", str(tmp_path / "p.json"))
+    outs["probabilistic"] = (tmp_path / "p.json").read_text()
+    run(capsys, "milp", "fixed", str(path), "-o", str(tmp_path / "f.json"), "-N", "6", "--dt", "10")
+    outs["milp fixed"] = (tmp_path / "f.json").read_text()
+    run(capsys, "milp", "rhc", str(path), "-o", str(tmp_path / "r.json"), "--max-time", "6", "--horizon", "3",
+        "--preset", "table-4.1", "--boundaries", "none", "--quiet")
+    outs["milp rhc"] = (tmp_path / "r.json").read_text()
+    sx, sy = expected["start"][:2]
+    az, d = math.degrees(math.atan2(sx, sy)), 1000.0 * math.hypot(sx, sy)
+    lon0, lat0, _ = Geod(ellps="WGS84").fwd(-1.12, 52.62, az, d)
+    for name, text in outs.items():
+        f = tmp_path / f"{name.replace(' ', '-')}.json"
+        f.write_text(text)
+        plan = load_plan(f)
+        assert plan.origin == Origin(52.62, -1.12, 120.0), name
+        assert [(t.name, t.range) for t in plan.threats] == [("SAM-A", 5.0), ("threats[1]", 3.0)], name
+        (p,) = plan.paths
+        assert p.waypoints[0, :2] == pytest.approx([sx, sy], abs=1e-6), name
+        code, _, err = run(capsys, "export", str(f), "--format", "geojson", "-o", str(tmp_path / f"{f.stem}.geojson"))
+        assert code == 0, (name, err)
+        feats = json.loads((tmp_path / f"{f.stem}.geojson").read_text())["features"]
+        line = next(ft for ft in feats if ft["geometry"]["type"] == "LineString")
+        lon, lat = line["geometry"]["coordinates"][0][:2]
+        assert Geod(ellps="WGS84").inv(lon, lat, lon0, lat0)[2] < 1e-3, name  # [m]
+    code, so, _ = run(capsys, "ocp", "two-radar", "--start", "0,0", "--goal", "20,0", "--radar", "5,5",
+                      "--radar", "15,-5", "-n", "40", "--json", "--origin", "52.62,-1.12,120")
+    f = tmp_path / "ocp.json"
+    f.write_text(so)
+    plan = load_plan(f)
+    assert plan.origin == Origin(52.62, -1.12, 120.0) and plan.threats == () and len(plan.paths[0].waypoints) == 41

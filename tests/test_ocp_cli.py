@@ -36,8 +36,9 @@ def test_two_radar_plan_json(capsys):
     assert code == 0 and js["origin"] == {"lat": -45.0, "lon": -179.8, "alt": 10.0}
     assert js["waypoints"] == js["points"] and len(js["waypoints"]) == 61
     assert js["waypoints"][0] == [0.0, 0.0] and js["waypoints"][-1] == pytest.approx([20.0, 0.0], abs=1e-9)
-    assert js["threats"] == [{"name": "radar1", "position": [5.0, 5.0], "range": None, "strength": 2.0},
-                             {"name": "radar2", "position": [15.0, -5.0], "range": None, "strength": 1.0}]
+    assert js["threats"] == []  # a point radar has no range: no threat circle
+    assert js["radars"] == [{"name": "radar1", "position": [5.0, 5.0], "strength": 2.0},
+                            {"name": "radar2", "position": [15.0, -5.0], "strength": 1.0}]
     code, out, _ = run(capsys, *argv)
     assert code == 0 and "origin" not in json.loads(out)
     code, _, err = run(capsys, *argv, "--origin", "95,0")

@@ -7,9 +7,9 @@
                           [--q1 1e-4] [--max-length 40] [-n 200] [--json]
 
 ``two-radar --json`` prints the plan with the plan-JSON keys (CONTRIBUTING.md, "Plan JSON"):
-``waypoints`` [[x, y], ...] [km], ``threats`` (the radars, named ``radar1``, ``radar2``, ...,
-with ``"range": null`` -- a point radar of chapter 3 has a strength, no range) and, with
-``--origin LAT,LON[,ALT_M]``, ``origin``.
+``waypoints`` [[x, y], ...] [km], ``threats`` (empty: a point radar of chapter 3 has a
+strength and no range, so it is no threat circle), ``radars`` (``name`` ``radar1``, ...,
+``position`` [x, y] [km], ``strength``) and, with ``--origin LAT,LON[,ALT_M]``, ``origin``.
 
 Bad input is reported in one line with exit status 2.  ``two-radar`` exits 0 when IPOPT
 found a minimiser, 1 when it ran and found none (a geometry without a minimiser in its
@@ -86,9 +86,9 @@ def _two(args: argparse.Namespace) -> int:
         from ._plan import waypoints_json, with_context
 
         out["waypoints"] = waypoints_json(sol.points, 2)
-        with_context(out, None, origin=args.origin, threats=[
-            {"name": f"radar{i + 1}", "position": [float(x), float(y)], "range": None, "strength": float(s)}
-            for i, ((x, y), s) in enumerate(zip(radars, strengths))])
+        out["radars"] = [{"name": f"radar{i + 1}", "position": [float(x), float(y)], "strength": float(s)}
+                         for i, ((x, y), s) in enumerate(zip(radars, strengths))]
+        with_context(out, None, origin=args.origin, threats=[])
     _emit(out, args.json)
     return 0 if ok and sol.status == "optimal" else 1
 
