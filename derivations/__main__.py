@@ -1,4 +1,4 @@
-"""``python -m derivations [--json]``: print every verdict."""
+"""``python -m derivations [--json] [--fresh]``: print every verdict (from the result cache unless ``--fresh``)."""
 
 from __future__ import annotations
 
@@ -6,14 +6,16 @@ import argparse
 import json
 import sys
 
-from ._core import all_verdicts
+from ._core import all_verdicts, cached_verdicts
 
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m derivations", description=__doc__)
     p.add_argument("--json", action="store_true", help="print the verdicts as a JSON list")
+    p.add_argument("--fresh", action="store_true",
+                   help="recompute every verdict instead of reading the cached ones (the cache is keyed by the code)")
     args = p.parse_args(argv)
-    verdicts = all_verdicts()
+    verdicts = all_verdicts() if args.fresh else cached_verdicts()
     if args.json:
         print(json.dumps([v.to_json() for v in verdicts], indent=2))
         return 0

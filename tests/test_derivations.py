@@ -112,16 +112,18 @@ def test_claim_statuses_follow_the_tests():
     assert Claim("t", lambda: x**3, right, "how").verdict().status == "mismatch"
 
 
-def test_json_output(capsys):
+def test_json_output(capsys, verdicts):
     assert main(["--json"]) == 0
     data = json.loads(capsys.readouterr().out)
+    assert data == [v.to_json() for v in verdicts]      # the cached verdicts, equal to a fresh computation
     assert len(data) >= 30
     assert set(data[0]) == {"equation", "status", "detail", "printed", "derived", "topic"}
     assert all(d["status"] in derivations.STATUSES for d in data)
 
 
-def test_table_output(capsys):
-    assert main([]) == 0
+def test_table_output(capsys, monkeypatch, verdicts):
+    monkeypatch.setattr("derivations.__main__.all_verdicts", lambda: verdicts)   # --fresh without recomputing
+    assert main(["--fresh"]) == 0
     out = capsys.readouterr().out
     assert re.search(r"\d+ equations checked: \d+ confirmed", out)
 
