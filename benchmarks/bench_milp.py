@@ -27,6 +27,7 @@ from __future__ import annotations
 import argparse
 import os
 import time
+from dataclasses import replace
 from types import SimpleNamespace
 
 import numpy as np
@@ -63,26 +64,42 @@ def solve_example_1(boxes: int, N: int, method: str, bigm, limit: float):
     return sol, time.perf_counter() - t0
 
 
+#: The step solver when the speed goal was set: HiGHS' branch and bound on the big-M model with lazy
+#: rounds (a new model and HiGHS instance per round), 0.5 s of wall clock per step, as ex-4.11 ran it.
+FILING = dict(method="highs", node_limit=None, time_limit=0.5)
+
+
+def _ex2_summary(res) -> str:
+    sc = example_2()
+    goal = np.array([v.goal[:2] for v in sc.vehicles])
+    left = np.hypot(*(res.positions[:, -1, :2] - goal).T)
+    return f"arrived {int(np.count_nonzero(res.reached))}/3, km to the goal {np.round(left, 1).tolist()}"
+
+
 def compare_steps(seconds: float) -> None:
-    """Example 2, Table 4.1 (the registry's node budget), the first ``seconds`` of flight: wall time of
-    ``plan_receding`` with the library's step solver and with the baseline (``_rhc_baseline``), same run."""
+    """Example 2, Table 4.1, the first ``seconds`` of flight: wall time of ``plan_receding`` with the
+    library's step solver (the registry's node budget), with its baseline before the speed-up
+    (``_rhc_baseline``: same nodes and LPs, so the same plan), and with the step solver at the time
+    the goal was set (:data:`FILING`: HiGHS with a wall-clock limit, a different plan), in one run."""
     cfg = RhcConfig.table_4_1(max_time=seconds, node_limit=NODE_BUDGET, stall_time=None)
-    print(f"Example 2 (4.11), Table 4.1, first {seconds:.0f} s of flight, disjunctive steps within {NODE_BUDGET} "
-          f"node LPs: the step solver against its baseline (load average {os.getloadavg()[0]:.2f})")
+    print(f"Example 2 (4.11), Table 4.1, first {seconds:.0f} s of flight: the step solver (disjunctive, {NODE_BUDGET} "
+          f"node LPs per step) against its baselines (load average {os.getloadavg()[0]:.2f})")
     walls, plans = {}, {}
-    for label in ("new", "baseline", "new again"):
+    runs = (("new", cfg), ("baseline", cfg), ("HiGHS, 0.5 s/step", replace(cfg, **FILING)), ("new again", cfg))
+    for label, c in runs:
         t0 = time.perf_counter()
         if label == "baseline":
             with baseline():
-                res = plan_receding(example_2(), cfg, progress=False)
+                res = plan_receding(example_2(), c, progress=False)
         else:
-            res = plan_receding(example_2(), cfg, progress=False)
+            res = plan_receding(example_2(), c, progress=False)
         walls[label], plans[label] = time.perf_counter() - t0, res
-        print(f"  {label:9s} wall {walls[label]:7.1f} s  statuses {res.counts()}")
+        print(f"  {label:18s} wall {walls[label]:7.1f} s  statuses {res.counts()}  {_ex2_summary(res)}")
     new = min(walls["new"], walls["new again"])
     same = all(np.array_equal(plans[k].positions, plans["baseline"].positions)
                and list(plans[k].step_status) == list(plans["baseline"].step_status) for k in ("new", "new again"))
-    print(f"  new / baseline = {new / walls['baseline']:.2f} (best of the two new runs); plans identical: {same}; "
+    print(f"  new / baseline = {new / walls['baseline']:.2f} (best of the two new runs; plans identical: {same}); "
+          f"new / HiGHS at 0.5 s per step = {new / walls['HiGHS, 0.5 s/step']:.2f}; "
           f"load average {os.getloadavg()[0]:.2f}")
 
 
