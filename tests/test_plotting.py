@@ -12,7 +12,7 @@ import pytest
 import uavtraj.plotting as plotting
 from uavtraj import reproduce
 from uavtraj.errors import TargetError
-from uavtraj.plotting import ch3, ch4, ch5, ch6, ch7, study
+from uavtraj.plotting import ch3, ch4, ch5, ch6, ch7, geo, study
 from uavtraj.scenario import Area, Scenario, Threat, Vehicle
 
 
@@ -38,7 +38,7 @@ def test_plotting_imports_nothing_of_the_registry():
 
 
 def test_every_chapter_is_exported():
-    for name in ("ch3", "ch4", "ch5", "ch6", "ch7", "study", "maps"):
+    for name in ("ch3", "ch4", "ch5", "ch6", "ch7", "study", "maps", "geo"):
         assert name in plotting.__all__ and getattr(plotting, name).__name__ == f"uavtraj.plotting.{name}"
 
 
@@ -243,6 +243,31 @@ def test_ch7_mission_figures():
     assert np.allclose(_xy(ax.lines[2]), [[1.0, 0.1]])     # R1's rescue step, at the largest MILP time
     fig, ax = ch7.task_timeline([[(0.0, "search"), (100.0, "attack")]], ["T1"], 300.0)
     assert [p.get_width() for p in ax.patches] == [100.0, 200.0]
+
+
+# -- a plan on longitude/latitude axes ---------------------------------------------------------------------
+def test_geo_plan_map_draws_paths_circles_and_the_aspect():
+    a = np.array([[-5.0, 56.8], [-4.5, 57.0], [-3.0, 57.3]])
+    b = np.array([[-5.0, 56.8], [-4.0, 56.9], [-3.0, 57.3], [-2.9, 57.3]])
+    t = np.linspace(0.0, 2.0 * np.pi, 13)
+    rings = [np.c_[-4.2 + 0.2 * np.cos(t), 57.1 + 0.1 * np.sin(t)], np.c_[-3.5 + 0.1 * np.cos(t), 56.9 + 0.05 * np.sin(t)]]
+    fig, ax = geo.geo_plan_map([a, b[:, :2]], rings, labels=["A", "B"], centres=[[-4.2, 57.1], [-3.5, 56.9]],
+                               circle_labels=["T1", "T2"], lat0=57.0)
+    assert _has_line(ax, a) and _has_line(ax, b)
+    assert len(ax.patches) == 2 and np.allclose(ax.patches[0].get_xy(), rings[0])
+    assert ax.get_aspect() == pytest.approx(1.0 / np.cos(np.radians(57.0)))
+    assert [x.get_text() for x in ax.texts] == ["T1", "T2"]
+    assert [x.get_text() for x in ax.get_legend().get_texts()] == ["A", "B", "start", "goal"]
+    assert _has_line(ax, a[:1]) and _has_line(ax, a[-1:])           # start and goal default to the first path's ends
+    assert (ax.get_xlabel(), ax.get_ylabel()) == ("longitude [deg]", "latitude [deg]")
+    # the default aspect latitude is the middle of what is drawn; start/goal given explicitly
+    fig, ax = plotting.geo_plan_map([b], start=(-5.1, 56.7), goal=(-2.8, 57.4))
+    assert ax.get_aspect() == pytest.approx(1.0 / np.cos(np.radians(57.05)))
+    assert _has_line(ax, [[-5.1, 56.7]]) and _has_line(ax, [[-2.8, 57.4]])
+    with pytest.raises(ValueError, match="labels"):
+        geo.geo_plan_map([a], labels=["A", "B"])
+    with pytest.raises(ValueError, match="paths"):
+        geo.geo_plan_map([np.zeros(3)])
 
 
 # -- the registry's figure lookup ------------------------------------------------------------------------------

@@ -9,7 +9,8 @@
 ``--json`` prints one summary per vehicle and ``-o`` writes one full result per vehicle, each
 with the plan-JSON keys (CONTRIBUTING.md, "Plan JSON"): ``waypoints`` (the path [km]; the
 number of computed waypoints is ``n_waypoints``), ``name``, ``keep``, ``threats`` and
-``origin``.
+``origin``.  :func:`plan_item` builds one item, for a caller that plans through the library
+and wants the same document.
 
 Bad input (unreadable scenario, invalid parameter) -> one line on stderr, exit 2 (raised
 as :class:`~uavtraj.errors.ScenarioError` and reported by :func:`uavtraj.cli.main`);
@@ -26,7 +27,7 @@ from typing import Any
 
 from ._args import Num, writable
 
-__all__ = ["add_parser"]
+__all__ = ["add_parser", "plan_item"]
 
 
 def add_parser(sub: Any) -> None:
@@ -76,12 +77,31 @@ def _params(args: argparse.Namespace):
     return DiscParams(**kw)
 
 
-def _plan_item(d: dict[str, Any], r: Any, sc: Any, vehicle: int, mode: str) -> dict[str, Any]:
-    """One vehicle's item of the plan JSON (CONTRIBUTING.md, "Plan JSON").
+def plan_item(d: dict[str, Any], r: Any, sc: Any, vehicle: int, mode: str = "2d") -> dict[str, Any]:
+    """One vehicle's item of the plan JSON (CONTRIBUTING.md, "Plan JSON"), as ``--json`` and ``-o`` write it.
 
     ``waypoints`` becomes the path ``[[x, y], ...]`` ([x, y, z] in mode 3d) [km]; the
     count it held moves to ``n_waypoints``.  Added: ``name``, ``keep`` (the waypoints at
     which a target was reached, the goal excepted), ``threats`` and ``origin``.
+
+    Parameters
+    ----------
+    d : dict
+        ``r.summary()`` (what ``--json`` prints) or ``r.to_dict()`` (what ``-o`` writes);
+        changed in place and returned.
+    r : PlanResult
+        The planner's result.
+    sc : Scenario
+        The planned scenario (threats, origin, vehicle names).
+    vehicle : int
+        Index of the planned vehicle in ``sc.vehicles``.
+    mode : {"2d", "3d", "constrained"}
+        The command's ``--mode``: ``"3d"`` keeps the altitude column [km].
+
+    Returns
+    -------
+    dict
+        ``d`` with the plan-JSON keys.
     """
     from ._plan import vehicle_name, waypoints_json, with_context
 
@@ -119,9 +139,9 @@ def _run(args: argparse.Namespace) -> int:
         results = plan_team(sc, params=params, strategy=args.strategy)
     index = [args.vehicle] if args.vehicle is not None else list(range(len(results)))
     if out is not None:
-        write_json(out, [_plan_item(r.to_dict(), r, sc, j, args.mode) for r, j in zip(results, index)])
+        write_json(out, [plan_item(r.to_dict(), r, sc, j, args.mode) for r, j in zip(results, index)])
     if args.json:
-        print(json.dumps([_plan_item(r.summary(), r, sc, j, args.mode) for r, j in zip(results, index)], indent=2))
+        print(json.dumps([plan_item(r.summary(), r, sc, j, args.mode) for r, j in zip(results, index)], indent=2))
     else:
         for i, r in enumerate(results):
             s = r.summary()
