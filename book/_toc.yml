@@ -14,6 +14,7 @@ parts:
     chapters:
       - file: beyond
       - file: coop
+      - file: autopilot
   - caption: Derivations and errata
     chapters:
       - file: derivations
