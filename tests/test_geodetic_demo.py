@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 from importlib.resources import as_file, files
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -119,3 +120,14 @@ def test_planned_and_exported_missions_read_back_with_pymavlink(sc, tmp_path):
             assert miss_m < 1e-3
         else:                                            # the disc search stops within its tolerance (2 km)
             assert miss_m <= 2000.0 + 1e-3
+
+
+def test_the_readme_snippet_loads_and_is_part_of_the_shipped_scenario(sc, tmp_path):
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    section = readme[readme.index("## Geodetic scenarios and export"):]
+    snippet = section[section.index("```toml\n") + 8:section.index("```", section.index("```toml\n") + 8)]
+    f = tmp_path / "snippet.toml"
+    f.write_text(snippet, encoding="utf-8")
+    small = load_scenario(f)
+    assert small.origin == sc.origin and small.threats[0] == sc.threats[0]
+    assert (small.vehicles[0].start, small.vehicles[0].goal) == (sc.vehicles[0].start, sc.vehicles[0].goal)
