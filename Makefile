@@ -34,12 +34,15 @@ venv: $(VENV)/.installed-test+book+dask
 
 # The notebook cache of Jupyter Book keys on cell source only: when the library changes, the
 # pages must run again (the result cache of uavtraj.reproduce keeps that cheap: only targets whose
-# code changed recompute).  BOOK_OUT is the build directory, BOOK_PROFILE the fidelity.
+# code changed recompute).  The targets not in the cache are computed first, $(JOBS) at a time
+# (`uavtraj reproduce --all`), since the pages run one after another.
 define build_book
 	@start=$$(date +%s); out=$(1)/_build; mkdir -p $$out; all=; \
 	fp=$$($(BIN)/python -c "from uavtraj.reproduce._cache import code_fingerprint as f; print(f())"); \
 	if [ "$$(cat $$out/.uavtraj-code 2>/dev/null)" != "$$fp" ]; then \
 	  echo "library code changed since the last build: re-running every page"; rm -rf $$out/.jupyter_cache; all=--all; fi; \
+	UAVTRAJ_PROFILE=$(2) $(BIN)/uavtraj reproduce --all --jobs $(JOBS) || \
+	  echo "a target failed (above); its page shows the error"; \
 	UAVTRAJ_PROFILE=$(2) $(BIN)/jupyter-book build book --path-output $(1) --builder $(or $(3),html) $$all \
 	  --warningiserror --keep-going; rc=$$?; \
 	[ $$rc = 0 ] && echo "$$fp" > $$out/.uavtraj-code; \

@@ -65,6 +65,9 @@ def bad_file(tmp_path, mutate, suffix=".json"):
     (lambda t: ["scenario", "random", "--kind", "wrong", "--seed", "1", "-o", "x.toml"], "invalid choice"),
     (lambda t: ["reproduce", "fig-9.99"], "unknown target"),
     (lambda t: ["reproduce"], "TARGET"),
+    (lambda t: ["reproduce", "fig-5.1", "--jobs", "2"], "--jobs goes with --all"),
+    (lambda t: ["reproduce", "--all", "fig-5.1"], "--all takes no TARGET"),
+    (lambda t: ["reproduce", "--all", "--jobs", "0"], "--jobs"),
     (lambda t: ["risk-map", str(t / "missing.toml"), "-o", str(t / "r.png")], "cannot read"),
     (lambda t: ["frobnicate"], "invalid choice"),
     (lambda t: [], "usage"),
@@ -76,6 +79,21 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys, argv_factory, needle
         assert len(err.strip().splitlines()) == 1, err
     assert needle in err
     assert "Traceback" not in err
+
+
+def test_reproduce_all_prints_one_line_per_target(tmp_path, capsys, monkeypatch):
+    from uavtraj import reproduce
+
+    monkeypatch.setenv("UAVTRAJ_CACHE", str(tmp_path))
+    real = reproduce.compute_all
+    monkeypatch.setattr(reproduce, "compute_all", lambda prof, **kw: real(prof, ids=["fig-5.1", "fig-5.2"], **kw))
+    code, out, _ = run(capsys, "reproduce", "--all", "--jobs", "2", "--profile", "quick")
+    assert code == 0
+    lines = out.strip().splitlines()
+    assert sorted(ln.split()[0] for ln in lines[:2]) == ["fig-5.1", "fig-5.2"] and "reproduced" in lines[0]
+    assert lines[-1].startswith("2 computed") and "0 failed" in lines[-1]
+    code, out, _ = run(capsys, "reproduce", "--all", "--profile", "quick")
+    assert code == 0 and out.count("cached") == 3          # two lines and the summary
 
 
 def test_console_script_exit_status(tmp_path):

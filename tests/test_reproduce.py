@@ -151,3 +151,84 @@ def test_table_right_aligns_numbers_dashes_missing_values_and_formats_both_ways(
     heads = [h.split("</th>")[0] for h in html.split("<th>")[1:]]
     assert heads == ["case", "cost", "cost_thesis", "n", "gap", "extra"]     # every key, NAME_thesis after NAME
     assert [h.split("</th>")[0] for h in reproduce.table(rows, ["n", "case"]).data.split("<th>")[1:]] == ["n", "case"]
+
+
+def test_compute_all_fills_the_cache_with_the_results_of_run(tmp_path, monkeypatch):
+    monkeypatch.setenv("UAVTRAJ_CACHE", str(tmp_path))
+    ids = ["fig-5.1", "fig-5.2", "fig-5.3"]
+    seen = []
+    done = reproduce.compute_all("quick", jobs=2, ids=ids, echo=seen.append)
+    assert sorted(c.target for c in done) == ids and seen == done
+    for c in done:
+        fresh = reproduce.run(c.target, "quick", cache=False)
+        assert c.status == fresh.status and c.error == ""
+        assert reproduce.run(c.target, "quick").to_json() == fresh.to_json()     # read from the cache
+    again = reproduce.compute_all("quick", jobs=2, ids=ids)
+    assert [c.status for c in again] == ["cached"] * 3
+
+
+def test_schedule_keeps_a_group_together_and_puts_the_longest_first(tmp_path, monkeypatch):
+    from uavtraj.reproduce import _prefetch
+
+    monkeypatch.setenv("UAVTRAJ_CACHE", str(tmp_path))
+    study = [t.id for t in reproduce.targets() if t.group == "study"]
+    assert {"table-6.1", "table-6.2", "fig-6.11"} <= set(study)
+    times = {"fig-5.1": 1.0, "fig-5.2": 5.0, "table-6.1": 2.0}
+    monkeypatch.setattr(_prefetch, "expected_time", lambda t, p: times.get(t, 0.0))
+    batches = _prefetch.schedule(["fig-5.1", *study, "fig-5.2"], "quick")
+    assert batches == [("fig-5.2",), tuple(study), ("fig-5.1",)]
+    monkeypatch.setattr(_prefetch, "expected_time", lambda t, p: float("inf") if t == "fig-5.1" else 1.0)
+    assert _prefetch.schedule(["fig-5.2", "fig-5.1"], "quick")[0] == ("fig-5.1",)   # never computed: first
+
+
+def test_expected_time_reads_the_newest_entry_of_that_target_only(tmp_path, monkeypatch):
+    import os
+
+    from uavtraj.reproduce._prefetch import expected_time
+
+    monkeypatch.setenv("UAVTRAJ_CACHE", str(tmp_path))
+    base = tmp_path / "reproduce" / "quick"
+    base.mkdir(parents=True)
+    for name, t, mtime in (("fig-6.1-aaaa", 3.0, 100), ("fig-6.1-bbbb", 7.0, 200), ("fig-6.11-cccc", 99.0, 300)):
+        p = base / f"{name}.json"
+        p.write_text(json.dumps({"provenance": {"elapsed": t}}))
+        os.utime(p, (mtime, mtime))
+    assert expected_time("fig-6.1", "quick") == 7.0
+    assert expected_time("fig-6.11", "quick") == 99.0
+    assert expected_time("fig-6.2", "quick") == float("inf")
+
+
+def test_compute_all_rejects_bad_arguments():
+    from uavtraj.errors import ScenarioError
+
+    with pytest.raises(ScenarioError, match="jobs"):
+        reproduce.compute_all("quick", jobs=0, ids=["fig-5.1"])
+    with pytest.raises(ScenarioError, match="profile"):
+        reproduce.compute_all("slow", ids=["fig-5.1"])
+    with pytest.raises(TargetError):
+        reproduce.compute_all("quick", ids=["fig-99.9"])
+
+
+def test_a_failing_target_is_reported_and_the_others_still_computed(tmp_path, monkeypatch, capsys):
+    from uavtraj.cli import main
+    from uavtraj.reproduce import _prefetch
+
+    monkeypatch.setenv("UAVTRAJ_CACHE", str(tmp_path))
+    real = _prefetch.run
+
+    def run(tid, prof):
+        if tid == "fig-5.2":
+            raise RuntimeError("boom")
+        return real(tid, prof)
+
+    monkeypatch.setattr(_prefetch, "run", run)
+    done = reproduce.compute_all("quick", jobs=1, ids=["fig-5.1", "fig-5.2", "fig-5.3"])
+    by = {c.target: c for c in done}
+    assert by["fig-5.2"].status == "failed" and by["fig-5.2"].error == "RuntimeError: boom"
+    assert by["fig-5.1"].status == by["fig-5.3"].status == "reproduced"
+    real_all = reproduce.compute_all
+    monkeypatch.setattr(reproduce, "compute_all", lambda prof, **kw: real_all(prof, ids=["fig-5.2"], **kw))
+    assert main(["reproduce", "--all", "--profile", "quick"]) == 1
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1
+    assert err.startswith("fig-5.2: failed after ") and err.strip().endswith(" s: RuntimeError: boom")

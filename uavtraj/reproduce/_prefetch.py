@@ -21,7 +21,7 @@ from ._cache import _cache_paths, cache_dir
 from ._registry import PROFILES, current_profile, get, run, targets
 from ..errors import ScenarioError
 
-__all__ = ["Computed", "compute_all", "expected_time"]
+__all__ = ["Computed", "compute_all", "expected_time", "schedule"]
 
 
 @dataclass(frozen=True)
@@ -58,9 +58,19 @@ def expected_time(target_id: str, profile: str) -> float:
     return float("inf")
 
 
-def _compute(item: tuple[str, str]) -> Computed:
-    """Worker: compute one target into the cache (an exception becomes a ``"failed"`` record)."""
-    target_id, profile = item
+def schedule(ids: Sequence[str], profile: str) -> list[tuple[str, ...]]:
+    """The batches of :func:`compute_all`: one per group (its targets in the given order) and one per
+    other target, longest first by :func:`expected_time` (a batch with a target never computed first)."""
+    groups: dict[str, list[str]] = {}
+    for t in ids:
+        tgt = get(t)
+        groups.setdefault(tgt.group or f"target {tgt.id}", []).append(tgt.id)
+    batches = [tuple(g) for g in groups.values()]
+    batches.sort(key=lambda b: -sum(expected_time(t, profile) for t in b))
+    return batches
+
+
+def _compute_one(target_id: str, profile: str) -> Computed:
     t0 = time.perf_counter()
     try:
         res = run(target_id, profile)
@@ -69,9 +79,19 @@ def _compute(item: tuple[str, str]) -> Computed:
     return Computed(target_id, res.status, res.elapsed)
 
 
+def _compute(item: tuple[tuple[str, ...], str]) -> list[Computed]:
+    """Worker: compute a group of targets into the cache, one after another (an exception is a ``"failed"`` record)."""
+    ids, profile = item
+    return [_compute_one(t, profile) for t in ids]
+
+
 def compute_all(profile: str | None = None, *, jobs: int = 2, ids: Sequence[str] | None = None,
                 echo: Callable[[Computed], None] | None = None) -> list[Computed]:
     """Compute every target (or ``ids``) that is not cached, ``jobs`` at a time, into the cache.
+
+    Targets of one :attr:`~uavtraj.reproduce.Target.group` go to one process, in thesis
+    order; the groups and the other targets are taken longest first
+    (:func:`expected_time`; never computed first).
 
     Parameters
     ----------
@@ -100,32 +120,24 @@ def compute_all(profile: str | None = None, *, jobs: int = 2, ids: Sequence[str]
     if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
         raise ScenarioError(f"must be a positive integer, got {jobs!r}", "jobs")
     wanted = [get(t).id for t in ids] if ids is not None else [t.id for t in targets()]
-    done: list[Computed] = []
-    todo: list[str] = []
-    for tid in wanted:
-        if _cache_paths(tid, prof)[0].exists():
-            done.append(Computed(tid, "cached"))
-        else:
-            todo.append(tid)
-    for c in done:
-        if echo is not None:
+    cached = [t for t in wanted if _cache_paths(t, prof)[0].exists()]
+    done = [Computed(t, "cached") for t in cached]
+    if echo is not None:
+        for c in done:
             echo(c)
-    todo.sort(key=lambda t: -expected_time(t, prof))      # longest first; never computed (inf) before all
-    items = [(t, prof) for t in todo]
-    if jobs == 1 or len(items) <= 1:
-        for it in items:
-            c = _compute(it)
-            done.append(c)
-            if echo is not None:
-                echo(c)
-        return done
-    pool = LocalPool(items, jobs, _compute)
+    items = [(batch, prof) for batch in schedule([t for t in wanted if t not in cached], prof)]
+    out = (_compute(it) for it in items) if jobs == 1 or len(items) <= 1 else None
+    pool = None if out is not None else LocalPool(items, jobs, _compute)
     try:
-        pool.start()
-        for c in pool:
-            done.append(c)
-            if echo is not None:
-                echo(c)
+        if pool is not None:
+            pool.start()
+            out = iter(pool)
+        for batch in out:
+            for c in batch:
+                done.append(c)
+                if echo is not None:
+                    echo(c)
     finally:
-        pool.close()
+        if pool is not None:
+            pool.close()
     return done

@@ -70,6 +70,10 @@ class Target:
         (:func:`figure`).
     heavy : bool
         Minutes rather than seconds at full fidelity.
+    group : str
+        Targets of one non-empty group share a computation in memory (the study's records,
+        the runs of a chapter): :func:`~uavtraj.reproduce.compute_all` computes them one
+        after another in one process.
     """
 
     id: str
@@ -79,6 +83,7 @@ class Target:
     figures: tuple[tuple[str, Callable[..., Any]], ...] = ()
     heavy: bool = False
     extra_figures: tuple[tuple[str, Callable[..., Any]], ...] = ()
+    group: str = ""
 
     @property
     def chapter(self) -> int | None:
@@ -98,19 +103,20 @@ def _named(figures: Any) -> tuple[tuple[str, Callable[..., Any]], ...]:
 
 
 def register(id: str, title: str, *, page: str, figures: Any = (), heavy: bool = False,
-             extra_figures: Any = ()) -> Callable[[Callable[[str], Result]], Callable[[str], Result]]:
+             extra_figures: Any = (), group: str = "") -> Callable[[Callable[[str], Result]], Callable[[str], Result]]:
     """Decorator registering ``func(profile) -> Result`` as target ``id``.
 
     ``figures`` and ``extra_figures`` are the target's figure adapters, a mapping
     ``{name: fn}`` or callables named by their ``__name__``; ``fn(result, ax=None, **kw)``
-    returns ``(fig, ax)``.
+    returns ``(fig, ax)``.  ``group`` names the targets that share a computation (see
+    :class:`Target`).
     """
 
     def deco(func: Callable[[str], Result]) -> Callable[[str], Result]:
         if id in _REGISTRY and _REGISTRY[id].func.__qualname__ != func.__qualname__:
             raise ValueError(f"target {id!r} registered twice")
         _REGISTRY[id] = Target(id=id, title=title, func=func, page=page, figures=_named(figures), heavy=heavy,
-                               extra_figures=_named(extra_figures))
+                               extra_figures=_named(extra_figures), group=group)
         return func
 
     return deco

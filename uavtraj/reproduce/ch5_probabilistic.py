@@ -234,7 +234,7 @@ def _trends(runs: dict[float, PlanResult]) -> tuple[bool, bool, bool, float]:
 
 
 @register("fig-5.6", "Paths for thresholds alpha = 0.01, 0.5, 1 (Table 5.1 threats, 2D at 10 km)",
-          page="probabilistic", figures={"fig_5_6": _fig_5_6})
+          page="probabilistic", group="probabilistic", figures={"fig_5_6": _fig_5_6})
 def fig_5_6(profile: str) -> Result:
     runs = _sweep()
     *_, straight_ok, straight = _trends(runs)
@@ -299,13 +299,13 @@ def _sweep_result(target: str, title: str, figure: str) -> Result:
     return Result(target, title, rows, notes=notes, status=status, cause=cause, data=data)
 
 
-@register("fig-5.7", "Distance covered vs threshold alpha", page="probabilistic",
+@register("fig-5.7", "Distance covered vs threshold alpha", page="probabilistic", group="probabilistic",
           figures={"fig_5_7": _fig_5_7})
 def fig_5_7(profile: str) -> Result:
     return _sweep_result("fig-5.7", "Distance covered vs threshold alpha", "distance-vs-alpha")
 
 
-@register("fig-5.8", "Average risk vs threshold alpha", page="probabilistic",
+@register("fig-5.8", "Average risk vs threshold alpha", page="probabilistic", group="probabilistic",
           figures={"fig_5_8": _fig_5_8})
 def fig_5_8(profile: str) -> Result:
     return _sweep_result("fig-5.8", "Average risk vs threshold alpha", "average-risk-vs-alpha")
@@ -381,7 +381,7 @@ def _rank(v: np.ndarray) -> np.ndarray:
     return np.argsort(np.argsort(v))
 
 
-@register("table-5.2", "Distance covered and average risk for five visit orders", page="probabilistic")
+@register("table-5.2", "Distance covered and average risk for five visit orders", page="probabilistic", group="probabilistic")
 def table_5_2(profile: str) -> Result:
     runs = _orders()
     rows = []
@@ -497,7 +497,7 @@ def _register_orders() -> None:
             return _order_figure(_o, profile)
 
         target.__qualname__ = target.__name__ = f"fig_5_{n}"
-        register(f"fig-5.{n}", f"Minimum risk path for order {order}", page="probabilistic",
+        register(f"fig-5.{n}", f"Minimum risk path for order {order}", page="probabilistic", group="probabilistic",
                  figures={f"fig_5_{n}": _order_adapter(getattr(plots, f"fig_5_{n}"))})(target)
 
 
@@ -610,13 +610,13 @@ def _three_d_result(target: str, title: str, height_cost: bool, profile: str) ->
     return Result(target, title, rows, notes=notes, status=status, cause=cause, data=data)
 
 
-@register("fig-5.14", "Order 5 in 3D without a height cost", page="probabilistic",
+@register("fig-5.14", "Order 5 in 3D without a height cost", page="probabilistic", group="probabilistic",
           figures={"fig_5_14": _three_d_adapter(plots.fig_5_14)})
 def fig_5_14(profile: str) -> Result:
     return _three_d_result("fig-5.14", "Order 5 in 3D without a height cost", False, profile)
 
 
-@register("fig-5.15", "Order 5 in 3D with a height cost", page="probabilistic",
+@register("fig-5.15", "Order 5 in 3D with a height cost", page="probabilistic", group="probabilistic",
           figures={"fig_5_15": _three_d_adapter(plots.fig_5_15)})
 def fig_5_15(profile: str) -> Result:
     return _three_d_result("fig-5.15", "Order 5 in 3D with a height cost", True, profile)
@@ -648,7 +648,7 @@ def _divergence(a: PlanResult, b: PlanResult, tol: float = 0.05) -> float | None
     return float(a.times[int(np.argmax(d > tol))] / 60.0) if np.any(d > tol) else None
 
 
-@register("fig-5.20", "Threat exposure along the trajectory of PA, HCCM and HCIM", page="probabilistic",
+@register("fig-5.20", "Threat exposure along the trajectory of PA, HCCM and HCIM", page="probabilistic", group="probabilistic",
           figures={"fig_5_20": _fig_5_20})
 def fig_5_20(profile: str) -> Result:
     runs = _strategies()
@@ -748,7 +748,7 @@ def _register_snapshots() -> None:
             return _snapshot(_m, profile)
 
         target.__qualname__ = target.__name__ = f"fig_5_{n}"
-        register(f"fig-5.{n}", f"PA, HCCM and HCIM trajectories at {minute} min", page="probabilistic",
+        register(f"fig-5.{n}", f"PA, HCCM and HCIM trajectories at {minute} min", page="probabilistic", group="probabilistic",
                  figures=fig)(target)
 
 

@@ -134,7 +134,7 @@ TABLE_6_2 = {"M1": 100, "M2": 100, "M3": 100, "M4": 99, "M5": 98}
 SUCCESS_TOL = 3
 
 
-@register("table-6.2", "Success rate of the five methods", page="study", heavy=True,
+@register("table-6.2", "Success rate of the five methods", page="study", group="study", heavy=True,
           figures={"table_6_2": _table_6_2})
 def table_6_2(profile: str) -> Result:
     data = _arrays(profile)
@@ -214,6 +214,7 @@ def _kendall(a: list[str], b: list[str]) -> float:
 
 
 @register("table-6.1", "Summarised comparison of the five methods (ranked from the measurements)", page="study",
+          group="study",
           heavy=True)
 def table_6_1(profile: str) -> Result:
     data = _arrays(profile)
@@ -279,7 +280,7 @@ def table_6_1(profile: str) -> Result:
 def _scenario_fig(target: str, method: str | None, title: str):
     name = "fig_" + target[4:].replace(".", "_")
 
-    @register(target, title, page="study", heavy=True,
+    @register(target, title, page="study", group="study", heavy=True,
               figures={name: _scenario_adapter(getattr(plots, name), method)})
     def f(profile: str) -> Result:
         data = _arrays(profile)
@@ -361,7 +362,7 @@ def _hundred_fig(target: str):
 
     name = "fig_" + target[4:].replace(".", "_")
 
-    @register(target, title, page="study", heavy=True, figures={name: _per_scenario_adapter(getattr(plots, name), q)})
+    @register(target, title, page="study", group="study", heavy=True, figures={name: _per_scenario_adapter(getattr(plots, name), q)})
     def f(profile: str) -> Result:
         data = _arrays(profile)
         present = [m for m in THESIS_METHODS if m in set(data["methods"].tolist())]
