@@ -125,31 +125,3 @@ def test_solver_outcome_statuses():
     assert solve(b.build()).status == "infeasible"
     with pytest.raises(Exception, match="time_limit"):
         SolverOptions(time_limit=0.0)
-
-
-@settings(max_examples=60, deadline=None)
-@given(seed=st.integers(0, 2**31 - 1), L=st.sampled_from([1, 2, 3]), soft=st.booleans(), infinite=st.booleans())
-def test_sparse_row_values_equal_the_termwise_arithmetic_bit_for_bit(seed, L, soft, infinite):
-    """violation and row_low through the cached sparse rows (1-2 terms) against the sum over ``cols``."""
-    rng = np.random.default_rng(seed)
-    G, K, n = 7, 4, 30
-    cols = np.stack([rng.choice(n, size=L, replace=False) for _ in range(G * K)]).reshape(G, K, L)
-    vals = rng.choice([-1.0, 1.0], size=(G, K, L)) * rng.uniform(0.1, 5.0, size=(G, K, L))
-    rhs = rng.normal(size=(G, K)) * 100.0
-    kw = {}
-    if soft:
-        kw = dict(m_slot=np.zeros(K, dtype=np.int64), m_coef=-rng.uniform(1.0, 50.0, size=(G, K)),
-                  m_cost=np.full((G, 1), 3.0))
-    d = Disjunction("t", cols, vals, rhs, **kw)
-    assert (d._rows is None) == (L > 2)
-    x = rng.normal(size=n + 5) * 1e3
-    lb, ub = -np.abs(rng.normal(size=n + 5)) * 1e3, np.abs(rng.normal(size=n + 5)) * 1e3
-    if infinite:
-        lb[rng.choice(n, 5)] = -np.inf
-        ub[rng.choice(n, 5)] = np.inf
-    lin = np.sum(d.vals * x[d.cols], axis=-1)
-    best = d._m_term(d.m_best()) if soft else 0.0
-    assert np.array_equal(d.violation(x), lin + best - d.rhs)
-    lo = np.sum(np.minimum(d.vals * lb[d.cols], d.vals * ub[d.cols]), axis=-1)
-    assert np.array_equal(d.row_low(lb, ub), lo)
-    assert np.array_equal(d.row_low(lb, ub), d.row_range(lb, ub)[0])

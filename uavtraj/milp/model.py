@@ -176,42 +176,11 @@ class Disjunction:
             lo, hi = np.maximum(lo, self.reach[0]), np.minimum(hi, self.reach[1])
         return lo, hi
 
-    @cached_property
-    def _rows(self) -> tuple | None:
-        """The rows as CSR matrices ``(A, A+, A-, n)`` over columns ``0..n-1`` (``A+``/``A-``: the
-        positive/negative coefficients), or None when a row has more than two terms.
-
-        With one or two terms a row's sum has one rounding either way, so a sparse product
-        gives the values of the arithmetic on ``cols``/``vals`` bit for bit (computed once:
-        the fields are never reassigned)."""
-        G, K, L = self.cols.shape
-        if L > 2 or self.cols.size == 0:
-            return None
-        n = int(self.cols.max()) + 1
-        cols = self.cols.reshape(-1, L)
-        vals = np.ascontiguousarray(self.vals).reshape(-1, L)
-        indptr = np.arange(0, cols.size + 1, L)
-        A = sp.csr_matrix((vals.ravel(), cols.ravel(), indptr), shape=(G * K, n))
-        pos = np.where(vals > 0, vals, 0.0)
-        neg = np.where(vals < 0, vals, 0.0)
-        keep_p, keep_n = (vals > 0).ravel(), (vals < 0).ravel()
-        rows = np.repeat(np.arange(G * K), L)
-        Ap = sp.csr_matrix((pos.ravel()[keep_p], (rows[keep_p], cols.ravel()[keep_p])), shape=(G * K, n))
-        An = sp.csr_matrix((neg.ravel()[keep_n], (rows[keep_n], cols.ravel()[keep_n])), shape=(G * K, n))
-        if Ap.nnz + An.nnz != int(np.count_nonzero(vals)) or np.any(vals == 0):
-            return None                 # a zero coefficient (0 * inf) or a repeated column: the general path
-        return A, Ap, An, n
-
     def row_low(self, lb: np.ndarray, ub: np.ndarray) -> np.ndarray:
         """The min of :meth:`row_range` alone, (G, K) (the same arithmetic, half the work)."""
-        rows = self._rows
-        if rows is not None:
-            _, Ap, An, n = rows
-            lo = (Ap @ lb[:n] + An @ ub[:n]).reshape(self.shape)
-        else:
-            lo_z, hi_z = lb[self.cols], ub[self.cols]
-            a = self.vals
-            lo = np.sum(np.minimum(a * lo_z, a * hi_z), axis=-1)
+        lo_z, hi_z = lb[self.cols], ub[self.cols]
+        a = self.vals
+        lo = np.sum(np.minimum(a * lo_z, a * hi_z), axis=-1)
         return np.maximum(lo, self.reach[0]) if self.reach is not None else lo
 
     def row_floor(self, lb: np.ndarray, ub: np.ndarray) -> np.ndarray:
@@ -228,11 +197,7 @@ class Disjunction:
 
     def violation(self, x: np.ndarray, m: np.ndarray | None = None) -> np.ndarray:
         """``a.z + c m - beta`` at model point ``x`` (soft variables at ``m``, default best) -> (G, K)."""
-        rows = self._rows
-        if rows is not None:
-            lin = (rows[0] @ x[: rows[3]]).reshape(self.shape)
-        else:
-            lin = np.sum(self.vals * x[self.cols], axis=-1)
+        lin = np.sum(self.vals * x[self.cols], axis=-1)
         return lin + (self._best_term if m is None else self._m_term(m)) - self.rhs
 
     def satisfied(self, x: np.ndarray, tol: float = 1e-6) -> np.ndarray:
