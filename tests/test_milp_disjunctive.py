@@ -262,3 +262,52 @@ def test_possible_answers_follow_the_node_and_the_base_bounds():
     assert any(not np.array_equal(a, b) for a, b in zip(changed, first))   # a stale answer would be caught
     for a, b in zip(changed, fresh.possible(plo, phi)):
         assert np.array_equal(a, b)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_split_product_and_row_drop_equal_the_sparse_algebra(seed):
+    """NodeLp's written-out A T (_times_split), T x (_unsplit) and the dropped rows against scipy's products."""
+    import scipy.sparse as sp
+
+    from uavtraj.milp._node_lp import NodeLp, _times_split
+
+    rng = np.random.default_rng(seed)
+    m, n, k = 40, 30, 6
+    A = sp.random(m, n, density=0.2, random_state=rng, format="csc")
+    A.data = np.round(A.data * 8 - 4)                    # small integers: some pair sums are exactly zero
+    A.eliminate_zeros()
+    sc, wc = rng.permutation(n)[: 2 * k].reshape(2, k)
+    T = sp.csc_matrix((np.concatenate([np.ones(n), -np.ones(k), np.ones(k)]),
+                       (np.concatenate([np.arange(n), sc, wc]), np.concatenate([np.arange(n), wc, sc]))), shape=(n, n))
+    ref, got = (A @ T).tocsc(), _times_split(A, sc, wc)
+    ref.sort_indices()
+    assert got.has_sorted_indices and np.all(got.data != 0)
+    assert np.array_equal(ref.indptr, got.indptr) and np.array_equal(ref.indices, got.indices)
+    assert np.array_equal(ref.data, got.data)
+    lp = NodeLp.__new__(NodeLp)
+    t0 = rng.normal(size=n)
+    lp.split = (sc, wc, None, None, t0, None, None)
+    x = rng.normal(size=n)
+    assert np.array_equal(lp._unsplit(x), T @ x + t0)
+    # _drop_redundant against the CSR arithmetic it replaces
+    lb, ub = -rng.uniform(0, 5, n), rng.uniform(0, 5, n)
+    ub[rng.choice(n, 3)] = np.inf
+    m0 = m - 1                                            # the last row is a disjunction's: never dropped
+    Ar = A.tocsr()[:m0]
+    pos, neg = Ar.maximum(0), Ar.minimum(0)
+    fu, fl = np.where(np.isfinite(ub), ub, 1e300), np.where(np.isfinite(lb), lb, -1e300)
+    hi, lo = pos @ fu + neg @ fl, pos @ fl + neg @ fu
+    rl = np.where(rng.random(m) < 0.3, -np.inf, np.concatenate([lo, [0.0]]) - rng.integers(0, 2, m))
+    ru = np.where(rng.random(m) < 0.3, np.inf, np.concatenate([hi, [0.0]]) + rng.integers(-1, 2, m))
+    lp.rl, lp.ru = rl.copy(), ru.copy()
+    lp.row_of = [np.array([[m - 1]])]
+    red = ((hi <= ru[:m0] + 1e-9 * np.maximum(1.0, np.abs(ru[:m0])))
+           & (lo >= rl[:m0] - 1e-9 * np.maximum(1.0, np.abs(rl[:m0]))) & (np.abs(hi) < 1e299) & (np.abs(lo) < 1e299))
+    red |= ~np.isfinite(rl[:m0]) & ~np.isfinite(ru[:m0])
+    keep = np.concatenate([~red, [True]])
+    assert 0 < red.sum() < m0                             # the case drops some rows and keeps others
+    B = lp._drop_redundant(A, lb, ub, m0)
+    want = A.tocsr()[keep].tocsc()
+    assert np.array_equal(B.indptr, want.indptr) and np.array_equal(B.indices, want.indices)
+    assert np.array_equal(B.data, want.data) and np.array_equal(lp.ru, ru[keep]) and np.array_equal(lp.rl, rl[keep])
+    assert lp.row_of[0][0, 0] == int(keep.sum()) - 1

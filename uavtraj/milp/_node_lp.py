@@ -21,6 +21,40 @@ from ._highs import SolverOptions, _new_highs
 __all__ = ["NodeLp"]
 
 
+def _times_split(A: sp.csc_matrix, sc: np.ndarray, wc: np.ndarray) -> sp.csc_matrix:
+    """``A @ T`` of :meth:`NodeLp._split` in canonical CSC form, without a sparse product.
+
+    Column ``sc_k`` of the product is ``A[:, sc_k] + A[:, wc_k]`` and column ``wc_k`` is
+    ``A[:, wc_k] - A[:, sc_k]``; the other columns are ``A``'s.  Each entry is one term or the
+    sum of two (so exact whichever way it is added), and a zero sum is no entry, as in the
+    product."""
+    A = A.tocsc()
+    A.sort_indices()
+    n = A.shape[1]
+    col = np.repeat(np.arange(n), np.diff(A.indptr))
+    row, val = A.indices.astype(np.int64), A.data
+    partner = np.full(n, -1, dtype=np.int64)
+    partner[wc] = sc                     # column wc_k also receives -A[:, sc_k]
+    partner[sc] = wc                     # column sc_k also receives +A[:, wc_k]
+    sign = np.zeros(n)
+    sign[wc], sign[sc] = -1.0, 1.0
+    src = partner[col] >= 0              # entries of a paired column, added to its partner
+    rows = np.concatenate([row, row[src]])
+    cols = np.concatenate([col, partner[col[src]]])
+    vals = np.concatenate([val, sign[partner[col[src]]] * val[src]])
+    m = A.shape[0]
+    key = cols * m + rows
+    order = np.argsort(key, kind="stable")
+    key, vals = key[order], vals[order]
+    first = np.flatnonzero(np.concatenate([[True], key[1:] != key[:-1]])) if key.size else np.zeros(0, np.int64)
+    sums = np.add.reduceat(vals, first) if key.size else vals
+    key = key[first]
+    nz = sums != 0.0
+    key, sums = key[nz], sums[nz]
+    indptr = np.concatenate([[0], np.cumsum(np.bincount(key // m, minlength=n))])
+    return sp.csc_matrix((sums, (key % m).astype(np.int32), indptr.astype(np.int32)), shape=A.shape)
+
+
 class NodeLp:
     """One HiGHS LP for the whole search: the base model plus every row of every group, inactive until forced.
 
@@ -168,17 +202,17 @@ class NodeLp:
         if not (np.all(np.diff(Ac.indptr)[wc] == 2) and np.all(c[sc] == 0) and np.all(c[wc] >= 0)):
             return A, c, lb, ub
         n = A.shape[1]
-        rows = np.concatenate([np.arange(n), sc, wc])
-        cols = np.concatenate([np.arange(n), wc, sc])
-        vals = np.concatenate([np.ones(n), -np.ones(sc.size), np.ones(wc.size)])
-        T = sp.csc_matrix((vals, (rows, cols)), shape=(n, n))     # x_old = T x_new + t0 (p in z's column, q in w's)
+        # x_old = T x_new + t0 with T the identity but for z = p - q and w = p + q (p in z's column,
+        # q in w's); A T, T' c and T x are written out (_times_split, _unsplit)
         t0 = np.zeros(n)
         t0[sc] = target
         shift = A @ t0
-        A2 = (A @ T).tocsc()
-        c2 = T.T @ c
+        A2 = _times_split(Ac, sc, wc)
+        c2 = c.astype(float).copy()
+        c2[sc] = c[sc] + c[wc]
+        c2[wc] = c[wc] - c[sc]
         zlo, zhi = lb[sc].copy(), ub[sc].copy()
-        self.split = (sc, wc, target, T, t0, zlo, zhi)
+        self.split = (sc, wc, target, None, t0, zlo, zhi)
         lb2, ub2 = lb.copy(), ub.copy()
         self._pair_bounds(lb2, ub2, np.arange(sc.size))
         self.rl, self.ru = self.rl - shift, self.ru - shift
@@ -190,6 +224,14 @@ class NodeLp:
             self.rhs[f] = r2
         return A2, c2, lb2, ub2
 
+    def _unsplit(self, x: np.ndarray) -> np.ndarray:
+        """The model's columns from the split LP's: ``z = z_f + p - q``, ``w = p + q``."""
+        sc, wc, t0 = self.split[0], self.split[1], self.split[4]
+        out = x.copy()
+        out[sc] = x[sc] - x[wc]
+        out[wc] = x[wc] + x[sc]
+        return out + t0
+
     def _pair_bounds(self, lb2, ub2, k) -> None:
         """Bounds of the split columns ``p, q`` of slack pairs ``k`` that keep :math:`z` in its interval."""
         sc, wc, target, _, _, zlo, zhi = self.split
@@ -200,11 +242,22 @@ class NodeLp:
 
     def _drop_redundant(self, A, lb, ub, m0: int):
         """Remove base rows that hold for every point within the column bounds (exact)."""
-        Ar = A.tocsr()[:m0]
-        pos, neg = Ar.maximum(0), Ar.minimum(0)
+        A = A.tocsc()
+        A.sort_indices()
+        col = np.repeat(np.arange(A.shape[1]), np.diff(A.indptr))
+        row, v = A.indices, A.data
+        base = row < m0
+        row, v, col = row[base], v[base], col[base]
+        ubf = np.where(np.isfinite(ub), ub, 1e300)[col]
+        lbf = np.where(np.isfinite(lb), lb, -1e300)[col]
+        # per row, the positive and the negative terms each summed in column order (the arithmetic of
+        # a CSR product of the positive and of the negative part)
+        p, q = v > 0, v < 0
         with np.errstate(invalid="ignore"):
-            hi = pos @ np.where(np.isfinite(ub), ub, 1e300) + neg @ np.where(np.isfinite(lb), lb, -1e300)
-            lo = pos @ np.where(np.isfinite(lb), lb, -1e300) + neg @ np.where(np.isfinite(ub), ub, 1e300)
+            hi = (np.bincount(row[p], weights=v[p] * ubf[p], minlength=m0)
+                  + np.bincount(row[q], weights=v[q] * lbf[q], minlength=m0))
+            lo = (np.bincount(row[p], weights=v[p] * lbf[p], minlength=m0)
+                  + np.bincount(row[q], weights=v[q] * ubf[q], minlength=m0))
         red = (hi <= self.ru[:m0] + 1e-9 * np.maximum(1.0, np.abs(self.ru[:m0]))) & \
               (lo >= self.rl[:m0] - 1e-9 * np.maximum(1.0, np.abs(self.rl[:m0])))
         red &= np.abs(hi) < 1e299
@@ -217,7 +270,14 @@ class NodeLp:
             r = self.row_of[f]
             self.row_of[f] = np.where(r >= 0, r - nd, -1)
         self.dropped = nd
-        return A.tocsr()[keep].tocsc()
+        if not nd:
+            return A
+        # the kept rows, renumbered, in the same order within each column (as slicing a CSR copy gave)
+        new_row = np.cumsum(keep) - 1
+        entry = keep[A.indices]
+        cols = np.repeat(np.arange(A.shape[1]), np.diff(A.indptr))[entry]
+        indptr = np.concatenate([[0], np.cumsum(np.bincount(cols, minlength=A.shape[1]))])
+        return sp.csc_matrix((A.data[entry], new_row[A.indices[entry]], indptr), shape=(int(keep.sum()), A.shape[1]))
 
     def _set(self, items, on: bool) -> None:
         """Force (``on``) or release the alternatives ``items`` ((family, group, alternative) triples)."""
@@ -283,7 +343,7 @@ class NodeLp:
             return np.nan, np.nan, None
         x = np.asarray(h.getSolution().col_value, dtype=float)
         if self.split is not None:
-            x = self.split[3] @ x + self.split[4]
+            x = self._unsplit(x)
         cost = float(info.objective_function_value)
         value = cost
         if self.integer:
