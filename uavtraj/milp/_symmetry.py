@@ -7,6 +7,8 @@ at one step to its side of the axis, which leaves the optimal cost unchanged.
 
 from __future__ import annotations
 
+from types import SimpleNamespace
+
 import numpy as np
 import scipy.sparse as sp
 
@@ -67,8 +69,16 @@ def mirror(problem, rtol: float | None = None) -> tuple[int, float] | None:
     if rtol is None:
         rtol = 16.0 * (problem.N + 4) * float(np.finfo(float).eps)
     lay = problem.layout
-    base = problem.base.build()
-    n = base.n_vars
+    built: list = []
+
+    def model():                       # the rows, built once and only when the columns match
+        if not built:
+            built.append(problem.base.build())
+        return built[0]
+
+    b = problem.base
+    columns = SimpleNamespace(c=b.cost, lb=b.lb, ub=b.ub)
+    n = b.n
     for axis in (1, 0):
         c = float(problem.s0[0, axis])
         sign = np.ones(n)
@@ -77,7 +87,7 @@ def mirror(problem, rtol: float | None = None) -> tuple[int, float] | None:
         sign[lay.s[..., 2 + axis].ravel()] = -1.0
         sign[lay.u[..., axis].ravel()] = -1.0
         shift[lay.s[..., axis].ravel()] = 2.0 * c
-        if _is_symmetry(base, problem.disjunctions, sign, shift, rtol):
+        if _is_symmetry(columns, model, problem.disjunctions, sign, shift, rtol):
             return axis, c
     return None
 
@@ -151,10 +161,12 @@ def _group_records(cols, vals, rhs, mrhs, hv: float, hb: float) -> tuple:
     return tuple(a[grp] for a in (cols, vals, rhs, mrhs, amax))
 
 
-def _is_symmetry(base, fams, sign, shift, rtol: float) -> bool:
+def _is_symmetry(base, model, fams, sign, shift, rtol: float) -> bool:
     """Whether ``z -> sign * z + shift`` maps the base model and the (hard) disjunctions onto themselves.
 
-    See :func:`mirror` for what is compared and the tolerance ``rtol``."""
+    ``base`` holds the columns' ``c``, ``lb`` and ``ub``; ``model()`` returns the built model
+    (its rows), asked for only once the columns match.  See :func:`mirror` for what is
+    compared and the tolerance ``rtol``."""
     flip = sign < 0
     if np.any(base.c[flip] != 0.0):          # then c.(S z + t) = c.z: cost and offset unchanged
         return False
@@ -165,6 +177,7 @@ def _is_symmetry(base, fams, sign, shift, rtol: float) -> bool:
             and _close(ub2, base.ub, rtol * (_fin(shift) + _fin(base.lb)))):
         return False
     # rows: l <= a.z <= u  ->  l - a.t <= (a S).z' <= u - a.t
+    base = model()
     A = base.A.tocsr()
     A.sort_indices()
     As = A.copy()
