@@ -40,16 +40,13 @@ class Propagator:
     """
 
     def __init__(self, problem, fams, lb: np.ndarray, ub: np.ndarray) -> None:
-        from .constraints import reach_bounds
-
         lay = problem.layout
         self.lb, self.ub = lb, ub
         self._memo: dict[tuple, list[np.ndarray]] = {}
         self.pcols = lay.s[..., :2]                               # (NV, N+1, 2)
-        rlb, rub = reach_bounds(problem.s0, problem.N, problem.dt, problem.v_max, problem.a_max,
-                                n_speed=problem.n_speed, n_accel=problem.n_accel)
-        vlo = np.maximum(rlb[..., 2:], lb[lay.s[..., 2:]])
-        vhi = np.minimum(rub[..., 2:], ub[lay.s[..., 2:]])
+        rvlo, rvhi = problem.reach_velocity                       # constraints.reach_bounds of the problem
+        vlo = np.maximum(rvlo, lb[lay.s[..., 2:]])
+        vhi = np.minimum(rvhi, ub[lay.s[..., 2:]])
         dt = problem.dt
         zero = np.zeros((lay.NV, 1, 2))
         self.Plo = np.concatenate([zero, np.cumsum(0.5 * dt * (vlo[:, :-1] + vlo[:, 1:]), axis=1)], axis=1)

@@ -159,6 +159,8 @@ class TrajectoryProblem:
         self.state_bounds = bool(state_bounds)
         lb, ub = C.reach_bounds(s0, self.N, self.dt, vmax, amax, n_speed=self.n_speed, n_accel=self.n_accel,
                                 terminal=term, area=area)
+        #: The reachable velocity bounds (NV, N+1, 2) [m/s] (neither the terminal nor the area changes them)
+        self.reach_velocity = (lb[..., 2:].copy(), ub[..., 2:].copy())
         if term is not None:
             lb[:, -1, :2] = np.maximum(lb[:, -1, :2], term)
             ub[:, -1, :2] = np.minimum(ub[:, -1, :2], term)
