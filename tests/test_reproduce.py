@@ -179,6 +179,9 @@ def test_schedule_keeps_a_group_together_and_puts_the_longest_first(tmp_path, mo
     assert batches == [("fig-5.2",), tuple(study), ("fig-5.1",)]
     monkeypatch.setattr(_prefetch, "expected_time", lambda t, p: float("inf") if t == "fig-5.1" else 1.0)
     assert _prefetch.schedule(["fig-5.2", "fig-5.1"], "quick")[0] == ("fig-5.1",)   # never computed: first
+    monkeypatch.setattr(_prefetch, "expected_time", lambda t, p: float("inf"))
+    assert reproduce.get("ex-4.11").heavy and not reproduce.get("fig-5.1").heavy
+    assert _prefetch.schedule(["fig-5.1", "ex-4.11"], "quick") == [("ex-4.11",), ("fig-5.1",)]   # heavy first
 
 
 def test_expected_time_reads_the_newest_entry_of_that_target_only(tmp_path, monkeypatch):

@@ -60,13 +60,14 @@ def expected_time(target_id: str, profile: str) -> float:
 
 def schedule(ids: Sequence[str], profile: str) -> list[tuple[str, ...]]:
     """The batches of :func:`compute_all`: one per group (its targets in the given order) and one per
-    other target, longest first by :func:`expected_time` (a batch with a target never computed first)."""
+    other target, longest first by :func:`expected_time`; a batch with a target never computed
+    comes first, and among those the ones with a :attr:`~uavtraj.reproduce.Target.heavy` target."""
     groups: dict[str, list[str]] = {}
     for t in ids:
         tgt = get(t)
         groups.setdefault(tgt.group or f"target {tgt.id}", []).append(tgt.id)
     batches = [tuple(g) for g in groups.values()]
-    batches.sort(key=lambda b: -sum(expected_time(t, profile) for t in b))
+    batches.sort(key=lambda b: (-sum(expected_time(t, profile) for t in b), not any(get(t).heavy for t in b)))
     return batches
 
 

@@ -625,7 +625,7 @@ def _compute_until(res: RhcResult, k: int) -> float:
 
 
 @register("ex-4.11", "Example 2: receding-horizon MILP for three UAVs (4.11, figs. 4.9-4.16)", page="milp",
-          figures=_EX_4_11_FIGURES)
+          figures=_EX_4_11_FIGURES, heavy=True)
 def ex_4_11(profile: str) -> Result:
     quick = profile == "quick"
     if quick:
