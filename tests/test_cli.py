@@ -68,6 +68,7 @@ def bad_file(tmp_path, mutate, suffix=".json"):
     (lambda t: ["reproduce", "fig-5.1", "--jobs", "2"], "--jobs goes with --all"),
     (lambda t: ["reproduce", "--all", "fig-5.1"], "--all takes no TARGET"),
     (lambda t: ["reproduce", "--all", "--jobs", "0"], "--jobs"),
+    (lambda t: ["reproduce", "--all", "--force"], "--force"),
     (lambda t: ["risk-map", str(t / "missing.toml"), "-o", str(t / "r.png")], "cannot read"),
     (lambda t: ["frobnicate"], "invalid choice"),
     (lambda t: [], "usage"),

@@ -31,8 +31,8 @@ def _run(args: argparse.Namespace) -> int:
             print(f"{t.id:<14} {t.title}  [book: {t.page}]")
         return 0
     if args.all:
-        if args.target or args.json or args.out:
-            raise UsageError("uavtraj reproduce: --all takes no TARGET, --json or --out")
+        if args.target or args.json or args.out or args.force:
+            raise UsageError("uavtraj reproduce: --all takes no TARGET, --json, --out or --force")
         return _run_all(args)
     if args.jobs is not None:
         raise UsageError("uavtraj reproduce: --jobs goes with --all")

@@ -48,7 +48,14 @@ class Computed:
 def expected_time(target_id: str, profile: str) -> float:
     """Compute time [s] of the newest cache entry of ``target_id`` in ``profile`` (any code version); inf if none."""
     base = cache_dir() / "reproduce" / profile
-    entries = sorted(base.glob(f"{target_id}-*.json"), key=lambda p: p.stat().st_mtime, reverse=True)
+
+    def mtime(p) -> float:
+        try:
+            return p.stat().st_mtime
+        except OSError:                 # removed meanwhile (another build replacing its entry)
+            return -1.0
+
+    entries = sorted(base.glob(f"{target_id}-*.json"), key=mtime, reverse=True)
     for p in entries:
         if p.name[len(target_id) + 1:-5].isalnum():       # "<id>-<key>.json", not a longer id sharing the prefix
             try:
