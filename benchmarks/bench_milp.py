@@ -13,9 +13,13 @@ N = 155 (thesis 652 s, goal < 10 s), solved in the same run by
 
 and Example 2 (4.11) by receding horizon, with the printed cost and with the visibility-graph
 cost-to-go: per-step solve time p50/p95/max and total computation against the flight time
-of the last UAV (thesis 27,844 s for 1,286 s).
+of the last UAV (thesis 27,844 s for 1,286 s).  First (``--ex2-compare S``, default 600 s of
+flight; ``--only-compare`` for it alone) the receding-horizon step solver is timed side by side
+against its baseline before the speed-up (``_rhc_baseline.py``: the same plan) and against the
+step solver when the speed goal was set (HiGHS, lazy rounds, 0.5 s per step: another plan).
 
     python benchmarks/bench_milp.py [--limit S] [--ex2-time S] [--skip-three | --only-three] [--skip-highs] [--skip-ex2]
+                                    [--ex2-compare S] [--only-compare]
 
 Every run prints its cost, its proven lower bound and the relative gap computed from them
 (``(cost - bound) / cost``, the true gap of the certificate; an "optimal" run stopped within
