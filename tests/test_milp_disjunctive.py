@@ -289,7 +289,7 @@ def test_split_product_and_row_drop_equal_the_sparse_algebra(seed):
     lp.split = (sc, wc, None, None, t0, None, None)
     x = rng.normal(size=n)
     assert np.array_equal(lp._unsplit(x), T @ x + t0)
-    # _drop_redundant against the CSR arithmetic it replaces
+    # _redundant and _stack against the CSR arithmetic and the row slicing they replace
     lb, ub = -rng.uniform(0, 5, n), rng.uniform(0, 5, n)
     ub[rng.choice(n, 3)] = np.inf
     m0 = m - 1                                            # the last row is a disjunction's: never dropped
@@ -306,8 +306,11 @@ def test_split_product_and_row_drop_equal_the_sparse_algebra(seed):
     red |= ~np.isfinite(rl[:m0]) & ~np.isfinite(ru[:m0])
     keep = np.concatenate([~red, [True]])
     assert 0 < red.sum() < m0                             # the case drops some rows and keeps others
-    B = lp._drop_redundant(A, lb, ub, m0)
+    Ab, D = A.tocsr()[:m0].tocsc(), A.tocsr()[m0:].tocsc()
+    assert np.array_equal(lp._redundant(Ab, lb, ub, m0), ~red)
+    B = NodeLp._stack(Ab, ~red, D)
     want = A.tocsr()[keep].tocsc()
+    want.sort_indices()
     assert np.array_equal(B.indptr, want.indptr) and np.array_equal(B.indices, want.indices)
     assert np.array_equal(B.data, want.data) and np.array_equal(lp.ru, ru[keep]) and np.array_equal(lp.rl, rl[keep])
     assert lp.row_of[0][0, 0] == int(keep.sum()) - 1

@@ -84,12 +84,14 @@ class NodeLp:
         self.n = base.n_vars
         self.integer = bool(base.n_integer)
         m0 = base.A.shape[0]
-        A, c, lb, ub = self._assemble(base, fams, trivial)
+        tpl = getattr(problem, "template", None)
+        self._memo = tpl.memo if tpl is not None and base.A is tpl.builder.build().A else {}
+        Ab, D, c, lb, ub = self._assemble(base, fams, trivial)
         self.split = None
         if split:
-            A, c, lb, ub = self._split(problem, A, c, lb, ub)
-        if drop_redundant:
-            A = self._drop_redundant(A, lb, ub, m0)
+            Ab, D, c, lb, ub = self._split(problem, Ab, D, c, lb, ub)
+        keep = self._redundant(Ab, lb, ub, m0) if drop_redundant else np.ones(m0, dtype=bool)
+        A = self._stack(Ab, keep, D)
         integ = np.zeros(A.shape[1], dtype=np.int32)
         integ[: self.n] = base.integer
         self.h, self.hs = self._highs(options, A, c, lb, ub, integ)
@@ -99,11 +101,12 @@ class NodeLp:
         self.lp_time = 0.0
 
     def _assemble(self, base, fams, trivial) -> tuple:
-        """The LP ``(A, c, lb, ub)``: the base model, then per family the rows of its groups that
-        are not trivial (bounds ``(-inf, inf)``) and their soft variables (fixed at their best
-        values); sets ``rl, ru, offset`` and the maps ``row_of, col_of, rhs, best``."""
-        A0 = base.A.tocsr()
-        m0 = A0.shape[0]
+        """The LP in two parts ``(Ab, D, c, lb, ub)``: the base rows ``Ab`` (the base model's matrix)
+        and ``D``, per family the rows of its groups that are not trivial (bounds ``(-inf, inf)``,
+        numbered from 0 in ``D``, from ``Ab``'s row count in the LP) on the base columns and their
+        soft variables (fixed at their best values); sets ``rl, ru, offset`` and the maps
+        ``row_of, col_of, rhs, best``."""
+        m0 = base.A.shape[0]
         rows, cols, vals = [], [], []
         rl, ru = [], []
         c_soft, lb_soft, ub_soft = [], [], []
@@ -144,18 +147,35 @@ class NodeLp:
             self.col_of.append(col)
             self.rhs.append(np.asarray(d.rhs))
             self.best.append(d.m_best() if S else np.zeros((G, 0)))
-        coo = A0.tocoo()
-        R = np.concatenate([coo.row] + rows)
-        Cc = np.concatenate([coo.col] + cols)
-        V = np.concatenate([coo.data] + vals)
-        nz = V != 0.0
-        A = sp.csc_matrix((V[nz], (R[nz], Cc[nz])), shape=(r_next, c_next))
-        A.sum_duplicates()
         cat = (lambda a, parts: np.concatenate([a] + parts) if parts else a)
+        R = cat(np.zeros(0, dtype=np.int64), rows) - m0
+        Cc = cat(np.zeros(0, dtype=np.int64), cols)
+        V = cat(np.zeros(0), vals)
+        nz = V != 0.0
+        D = sp.csc_matrix((V[nz], (R[nz], Cc[nz])), shape=(r_next - m0, c_next))
+        D.sum_duplicates()
         self.rl = cat(base.rl, rl)
         self.ru = cat(base.ru, ru)
         self.offset = float(base.offset) + float(sum(np.sum(d.best_offset()[trivial[f]]) for f, d in enumerate(fams)))
-        return A, cat(base.c, c_soft), cat(base.lb, lb_soft), cat(base.ub, ub_soft)
+        return base.A, D, cat(base.c, c_soft), cat(base.lb, lb_soft), cat(base.ub, ub_soft)
+
+    @staticmethod
+    def _stack(Ab: sp.csc_matrix, keep: np.ndarray, D: sp.csc_matrix) -> sp.csc_matrix:
+        """The LP matrix in canonical CSC: the kept base rows of ``Ab`` (renumbered), then the rows of ``D``."""
+        Ab.sort_indices()
+        D.sort_indices()
+        n = D.shape[1]
+        new_row = np.cumsum(keep) - 1
+        mk = int(new_row[-1]) + 1 if keep.size else 0
+        entry = keep[Ab.indices]
+        bcol = np.repeat(np.arange(Ab.shape[1]), np.diff(Ab.indptr))[entry]
+        dcol = np.repeat(np.arange(n), np.diff(D.indptr))
+        col = np.concatenate([bcol, dcol])
+        order = np.argsort(col, kind="stable")        # per column: the base rows, then D's
+        rows = np.concatenate([new_row[Ab.indices[entry]], D.indices.astype(np.int64) + mk])[order]
+        data = np.concatenate([Ab.data[entry], D.data])[order]
+        indptr = np.concatenate([[0], np.cumsum(np.bincount(col, minlength=n))])
+        return sp.csc_matrix((data, rows.astype(np.int32), indptr.astype(np.int32)), shape=(mk + D.shape[0], n))
 
     def _highs(self, options: SolverOptions, A, c, lb, ub, integ):
         """The HiGHS instance holding the LP (dual simplex, no presolve), and the ``highspy`` module."""
@@ -182,32 +202,37 @@ class NodeLp:
             raise SolverError("HiGHS rejected the node LP")
         return h, highspy
 
-    def _split(self, problem, A, c, lb, ub):
+    def _split(self, problem, Ab, D, c, lb, ub):
         r"""Write each state and input with a 1-norm slack as :math:`z = z_f + p - q`, :math:`w = p + q`.
 
         ``p, q >= 0`` take the columns of ``z`` and ``w``; the two rows :math:`\pm(z - z_f) \le w`
         become :math:`-2q \le 0, -2p \le 0` (dropped as redundant), so the LP loses two rows
         per slack.  With positive weights an optimum has :math:`pq = 0` and the same cost
         (eq. 4.8.30 as a variable split); ``p, q`` get bounds that keep :math:`z` exactly in
-        its interval.
+        its interval.  The base rows and the disjunctions' rows ``D`` are transformed apart
+        (the base rows' once per template).
         """
         if problem.w is None:
-            return A, c, lb, ub
+            return Ab, D, c, lb, ub
         lay = problem.layout
         sc = np.concatenate([lay.s[:, 1:].ravel(), lay.u.ravel()])
         wc = np.concatenate([problem.w.ravel(), problem.v.ravel()])
         target = np.concatenate([np.broadcast_to(problem.s_final[:, None, :], lay.s[:, 1:].shape).ravel(),
                                  np.zeros(lay.u.size)])
-        Ac = A.tocsc()
-        if not (np.all(np.diff(Ac.indptr)[wc] == 2) and np.all(c[sc] == 0) and np.all(c[wc] >= 0)):
-            return A, c, lb, ub
-        n = A.shape[1]
+        Ab, D = Ab.tocsc(), D.tocsc()
+        counts = np.diff(Ab.indptr)[wc] + np.diff(D.indptr)[wc]
+        if not (np.all(counts == 2) and np.all(c[sc] == 0) and np.all(c[wc] >= 0)):
+            return Ab, D, c, lb, ub
+        n = D.shape[1]
         # x_old = T x_new + t0 with T the identity but for z = p - q and w = p + q (p in z's column,
         # q in w's); A T, T' c and T x are written out (_times_split, _unsplit)
         t0 = np.zeros(n)
         t0[sc] = target
-        shift = A @ t0
-        A2 = _times_split(Ac, sc, wc)
+        shift = np.concatenate([Ab @ t0[: Ab.shape[1]], D @ t0])
+        if "split" not in self._memo:
+            self._memo["split"] = _times_split(Ab, sc, wc)
+        Ab2 = self._memo["split"]
+        D2 = _times_split(D, sc, wc)
         c2 = c.astype(float).copy()
         c2[sc] = c[sc] + c[wc]
         c2[wc] = c[wc] - c[sc]
@@ -222,7 +247,7 @@ class NodeLp:
             r2 = np.array(self.rhs[f], dtype=float)
             r2[ok] = r2[ok] - shift[row[ok]]
             self.rhs[f] = r2
-        return A2, c2, lb2, ub2
+        return Ab2, D2, c2, lb2, ub2
 
     def _unsplit(self, x: np.ndarray) -> np.ndarray:
         """The model's columns from the split LP's: ``z = z_f + p - q``, ``w = p + q``."""
@@ -240,14 +265,13 @@ class NodeLp:
         lb2[wc[k]] = np.maximum(target[k] - zhi[k], 0.0)
         ub2[wc[k]] = np.maximum(target[k] - zlo[k], 0.0)
 
-    def _drop_redundant(self, A, lb, ub, m0: int):
-        """Remove base rows that hold for every point within the column bounds (exact)."""
-        A = A.tocsc()
-        A.sort_indices()
-        col = np.repeat(np.arange(A.shape[1]), np.diff(A.indptr))
-        row, v = A.indices, A.data
-        base = row < m0
-        row, v, col = row[base], v[base], col[base]
+    def _redundant(self, Ab: sp.csc_matrix, lb, ub, m0: int) -> np.ndarray:
+        """The base rows to keep: those that do not hold for every point within the column bounds
+        (exact); drops the others from ``rl, ru`` and renumbers ``row_of``."""
+        Ab = Ab.tocsc()
+        Ab.sort_indices()
+        col = np.repeat(np.arange(Ab.shape[1]), np.diff(Ab.indptr))
+        row, v = Ab.indices, Ab.data
         ubf = np.where(np.isfinite(ub), ub, 1e300)[col]
         lbf = np.where(np.isfinite(lb), lb, -1e300)[col]
         # per row, the positive and the negative terms each summed in column order (the arithmetic of
@@ -263,21 +287,14 @@ class NodeLp:
         red &= np.abs(hi) < 1e299
         red &= np.abs(lo) < 1e299
         red |= ~np.isfinite(self.rl[:m0]) & ~np.isfinite(self.ru[:m0])
-        keep = np.concatenate([~red, np.ones(A.shape[0] - m0, bool)])
+        keep = np.concatenate([~red, np.ones(self.rl.size - m0, bool)])
         self.rl, self.ru = self.rl[keep], self.ru[keep]
         nd = int(np.count_nonzero(red))
         for f in range(len(self.row_of)):
             r = self.row_of[f]
             self.row_of[f] = np.where(r >= 0, r - nd, -1)
         self.dropped = nd
-        if not nd:
-            return A
-        # the kept rows, renumbered, in the same order within each column (as slicing a CSR copy gave)
-        new_row = np.cumsum(keep) - 1
-        entry = keep[A.indices]
-        cols = np.repeat(np.arange(A.shape[1]), np.diff(A.indptr))[entry]
-        indptr = np.concatenate([[0], np.cumsum(np.bincount(cols, minlength=A.shape[1]))])
-        return sp.csc_matrix((A.data[entry], new_row[A.indices[entry]], indptr), shape=(int(keep.sum()), A.shape[1]))
+        return ~red
 
     def _set(self, items, on: bool) -> None:
         """Force (``on``) or release the alternatives ``items`` ((family, group, alternative) triples)."""

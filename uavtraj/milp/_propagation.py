@@ -52,9 +52,10 @@ class Propagator:
         self.Plo = np.concatenate([zero, np.cumsum(0.5 * dt * (vlo[:, :-1] + vlo[:, 1:]), axis=1)], axis=1)
         self.Phi = np.concatenate([zero, np.cumsum(0.5 * dt * (vhi[:, :-1] + vhi[:, 1:]), axis=1)], axis=1)
         n = int(lb.size)
-        where = np.full((n, 3), -1, dtype=np.int64)
-        p, i, c = np.meshgrid(np.arange(lay.NV), np.arange(lay.N + 1), np.arange(2), indexing="ij")
-        where[self.pcols.ravel()] = np.column_stack([p.ravel(), i.ravel(), c.ravel()])
+        where = np.full((n, 3), -1, dtype=np.int64)            # vehicle, step, coordinate of each position column
+        sp_, si, sc = lay.state_of
+        pos = np.flatnonzero((sc >= 0) & (sc < 2))
+        where[pos] = np.column_stack([sp_[pos], si[pos], sc[pos]])
         self.rows = []                                           # per family: (p, i, c, upper, value) or None
         for d in fams:
             if d.m_slot is not None or d.cols.shape[2] != 1:

@@ -28,6 +28,7 @@ pair of configurations for :meth:`~uavtraj.milp.model.MilpBuilder.add_switched_d
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -88,6 +89,17 @@ class Layout:
     def vel(self) -> np.ndarray:
         """Velocity columns of steps 1..N, (NV, N, 2)."""
         return self.s[:, 1:, 2:]
+
+    @cached_property
+    def state_of(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Vehicle, step and component of each column up to the last state column (-1: not a state),
+        three arrays of ``s.max() + 1`` (computed once; the layout is never changed)."""
+        n = int(self.s.max()) + 1
+        out = tuple(np.full(n, -1) for _ in range(3))
+        pp, ii, cc = np.meshgrid(np.arange(self.s.shape[0]), np.arange(self.s.shape[1]), np.arange(4), indexing="ij")
+        for a, v in zip(out, (pp, ii, cc)):
+            a[self.s.ravel()] = v.ravel()
+        return out
 
 
 def reach_bounds(s0: np.ndarray, N: int, dt: float, v_max: np.ndarray, a_max: np.ndarray, *,
@@ -245,14 +257,8 @@ def reach_ranges(d: Disjunction, lay: "Layout", s0: np.ndarray, v_max: np.ndarra
     -------
     (lo, hi) each (G, K), or None when no row qualifies.
     """
-    s_cols = lay.s
-    NV, Np1, _ = s_cols.shape
-    n = int(s_cols.max()) + 1
-    inv_p = np.full(n, -1)
-    inv_i = np.full(n, -1)
-    inv_c = np.full(n, -1)
-    pp, ii, cc = np.meshgrid(np.arange(NV), np.arange(Np1), np.arange(4), indexing="ij")
-    inv_p[s_cols.ravel()], inv_i[s_cols.ravel()], inv_c[s_cols.ravel()] = pp.ravel(), ii.ravel(), cc.ravel()
+    inv_p, inv_i, inv_c = lay.state_of
+    n = inv_p.size
     cols = d.cols
     inside = cols < n
     cl = np.where(inside, cols, 0)

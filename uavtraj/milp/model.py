@@ -322,6 +322,7 @@ class MilpBuilder:
         self.m = 0
         self.offset = 0.0
         self._cache: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None = None
+        self._matrix: tuple[int, int, int, sp.csc_matrix] | None = None   # (blocks, m, n, A) of the last build
         self.built: list[BuiltDisjunction] = []
 
     # -- variables --------------------------------------------------------------------
@@ -380,6 +381,19 @@ class MilpBuilder:
         out = np.arange(self.m, self.m + R)
         self.m += R
         return out
+
+    @property
+    def n_blocks(self) -> int:
+        """Calls of :meth:`add_rows` so far (the blocks of rows, in order)."""
+        return len(self._rows)
+
+    def set_block_bounds(self, block: int, lo=None, hi=None) -> None:
+        """Replace the row bounds of the ``block``-th call of :meth:`add_rows` (None: keep)."""
+        R = self._rl[block].size
+        if lo is not None:
+            self._rl[block] = np.broadcast_to(np.asarray(lo, dtype=float), (R,)).copy()
+        if hi is not None:
+            self._ru[block] = np.broadcast_to(np.asarray(hi, dtype=float), (R,)).copy()
 
     # -- disjunctions -----------------------------------------------------------------
     def add_disjunction(self, d: Disjunction, groups: np.ndarray | None = None, *,
@@ -522,18 +536,30 @@ class MilpBuilder:
         """The assembled :class:`~uavtraj.milp._highs.SparseMilp` (zero coefficients dropped)."""
         lb, ub, c, integer = self._arrays()
         if self._rows:
-            r = np.concatenate([t[0] for t in self._rows])
-            k = np.concatenate([t[1] for t in self._rows])
-            v = np.concatenate([t[2] for t in self._rows])
-            nz = v != 0.0
-            A = sp.csc_matrix((v[nz], (r[nz], k[nz])), shape=(self.m, self.n))
-            A.sum_duplicates()
+            A = self._assembled()
             rl, ru = np.concatenate(self._rl), np.concatenate(self._ru)
         else:
             A = sp.csc_matrix((0, self.n))
             rl = ru = np.zeros(0)
         return SparseMilp(c=c.copy(), lb=lb.copy(), ub=ub.copy(), A=A, rl=rl, ru=ru, integer=integer.copy(),
                           offset=self.offset)
+
+    def _assembled(self) -> sp.csc_matrix:
+        """The constraint matrix (canonical CSC), assembled once for the same rows and columns.
+
+        Rows are only ever appended, so the counts of blocks, rows and columns identify it;
+        a copy shares it until rows or columns are added.  Callers never modify it."""
+        tag = (len(self._rows), self.m, self.n)
+        if self._matrix is not None and self._matrix[:3] == tag:
+            return self._matrix[3]
+        r = np.concatenate([t[0] for t in self._rows])
+        k = np.concatenate([t[1] for t in self._rows])
+        v = np.concatenate([t[2] for t in self._rows])
+        nz = v != 0.0
+        A = sp.csc_matrix((v[nz], (r[nz], k[nz])), shape=(self.m, self.n))
+        A.sum_duplicates()
+        self._matrix = (*tag, A)
+        return A
 
     def copy(self) -> "MilpBuilder":
         """An independent copy (to add different disjunctions to the same base model)."""
@@ -546,4 +572,5 @@ class MilpBuilder:
         out.m = self.m
         out.offset = self.offset
         out.built = list(self.built)
+        out._matrix = self._matrix
         return out

@@ -30,7 +30,9 @@ True
 
 from __future__ import annotations
 
+import threading
 import time
+from collections import OrderedDict
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -95,6 +97,66 @@ class ProblemSolution:
     message: str = ""
     gap: float = float("nan")
     extra: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass
+class _Template:
+    """The base model of one problem shape, built once: its rows and costs do not depend on the
+    initial or the target state (:class:`TrajectoryProblem` sets those bounds in a copy).
+
+    Attributes
+    ----------
+    builder : MilpBuilder
+        The base model as first built (never modified; its constraint matrix assembled).
+    layout : Layout
+    w, v : ndarray of int or None
+        The 1-norm slack columns.
+    target_block : int
+        Block of the rows ``s - w <= s_f`` (the next block holds ``-s - w <= -s_f``); -1 without a cost.
+    memo : dict
+        What the node LP derives from the rows alone (:class:`~uavtraj.milp._node_lp.NodeLp`).
+    """
+
+    builder: MilpBuilder
+    layout: C.Layout
+    w: np.ndarray | None
+    v: np.ndarray | None
+    target_block: int
+    memo: dict = field(default_factory=dict)
+
+
+#: Templates of the recent problem shapes, least recently used first.
+_TEMPLATES: OrderedDict = OrderedDict()
+_TEMPLATE_SLOTS = 16
+_TEMPLATE_LOCK = threading.Lock()
+
+
+def _template(pb: "TrajectoryProblem", costed: bool, q, r, p) -> _Template:
+    """The base-model template of ``pb``'s shape (built from ``pb``'s initial state on first use)."""
+    NV = pb.NV
+    w8 = [np.broadcast_to(np.asarray(a, dtype=float), (NV, k)).tobytes() for a, k in ((q, 4), (r, 2), (p, 4))]
+    key = (NV, pb.N, pb.dt, pb.v_max.tobytes(), pb.a_max.tobytes(), pb.n_speed, pb.n_accel, costed, *w8)
+    with _TEMPLATE_LOCK:
+        tpl = _TEMPLATES.get(key)
+        if tpl is not None:
+            _TEMPLATES.move_to_end(key)
+            return tpl
+    b = MilpBuilder()
+    zero = np.zeros((NV, pb.N + 1, 4))
+    lay = C.point_mass(b, pb.s0, pb.N, pb.dt, zero, zero, pb.a_max, pb.n_accel)
+    C.speed_limit(b, lay, pb.v_max, pb.n_speed)
+    C.accel_limit(b, lay, pb.a_max, pb.n_accel)
+    block, w, v = -1, None, None
+    if costed:
+        block = b.n_blocks
+        w, v = C.one_norm_cost(b, lay, pb.s_final, q, r, p)
+    b.build()                                  # assembles the matrix the copies share
+    tpl = _Template(b, lay, w, v, block)
+    with _TEMPLATE_LOCK:
+        _TEMPLATES[key] = tpl
+        while len(_TEMPLATES) > _TEMPLATE_SLOTS:
+            _TEMPLATES.popitem(last=False)
+    return tpl
 
 
 class TrajectoryProblem:
@@ -172,14 +234,23 @@ class TrajectoryProblem:
             lb[:, 0], ub[:, 0] = keep_lb[:, 0], keep_ub[:, 0]
             if term is not None:
                 lb[:, -1, :2], ub[:, -1, :2] = term, term
-        b = MilpBuilder()
-        self.layout = C.point_mass(b, s0, self.N, self.dt, lb, ub, amax, self.n_accel)
-        C.speed_limit(b, self.layout, vmax, self.n_speed)
-        C.accel_limit(b, self.layout, amax, self.n_accel)
-        if np.any(np.asarray(q, dtype=float)) or np.any(np.asarray(r, dtype=float)) or np.any(np.asarray(p, dtype=float)):
-            self.w, self.v = C.one_norm_cost(b, self.layout, self.s_final, q, r, p)
-        else:  # pure feasibility problem (minimum-horizon search)
-            self.w = self.v = None
+        costed = bool(np.any(np.asarray(q, dtype=float)) or np.any(np.asarray(r, dtype=float))
+                      or np.any(np.asarray(p, dtype=float)))
+        tpl = _template(self, costed, q, r, p)
+        b = tpl.builder.copy()
+        # the rows do not depend on the initial state: only the state bounds (point_mass: step 0 is the
+        # initial state) and the right-hand sides of the 1-norm rows (the target state) do
+        lb, ub = lb.copy(), ub.copy()
+        lb[:, 0], ub[:, 0] = s0, s0
+        b.lb[tpl.layout.s.ravel()] = lb.ravel()
+        b.ub[tpl.layout.s.ravel()] = ub.ravel()
+        if costed:
+            sf = np.broadcast_to(self.s_final[:, None, :], (NV, self.N, 4)).reshape(-1)
+            b.set_block_bounds(tpl.target_block, hi=sf)           # s - w <= s_f
+            b.set_block_bounds(tpl.target_block + 1, hi=-sf)      # -s - w <= -s_f
+        self.layout, self.w, self.v = tpl.layout, tpl.w, tpl.v
+        #: The base model's template (shared by the problems of the same shape; never modified)
+        self.template = tpl
         self.base = b
         self.disjunctions: list[Disjunction] = []
         if vmin is not None and np.any(vmin > 0):
