@@ -97,6 +97,7 @@ class NodeLp:
         self.h, self.hs = self._highs(options, A, c, lb, ub, integ)
         self.n_all = A.shape[1]
         self.forced: set = set()
+        self._time_limit = np.inf          # HiGHS' default
         self.iterations = 0
         self.lp_time = 0.0
 
@@ -296,24 +297,26 @@ class NodeLp:
         self.dropped = nd
         return ~red
 
-    def _set(self, items, on: bool) -> None:
-        """Force (``on``) or release the alternatives ``items`` ((family, group, alternative) triples)."""
-        if not items:
+    def _set(self, release, force) -> None:
+        """Release the alternatives ``release`` and force ``force`` ((family, group, alternative)
+        triples; disjoint), in one change of row bounds and one of column bounds."""
+        if not release and not force:
             return
-        rows, hi, scols, slo, shi = [], [], [], [], []
-        for (f, g, k) in items:
-            rows.append(self.row_of[f][g, k])
-            hi.append(self.rhs[f][g, k] if on else np.inf)
-            if self.best[f].shape[1]:
-                for s, col in enumerate(self.col_of[f][g]):
-                    scols.append(col)
-                    slo.append(0.0 if on else self.best[f][g, s])
-                    shi.append(1.0 if on else self.best[f][g, s])
+        rows, hi = [], []
+        soft: dict = {}                 # column -> bounds; a group's soft variables are freed if any alternative is forced
+        for on, items in ((False, release), (True, force)):
+            for (f, g, k) in items:
+                rows.append(self.row_of[f][g, k])
+                hi.append(self.rhs[f][g, k] if on else np.inf)
+                if self.best[f].shape[1]:
+                    for s, col in enumerate(self.col_of[f][g]):
+                        soft[int(col)] = (0.0, 1.0) if on else (self.best[f][g, s], self.best[f][g, s])
         r = np.asarray(rows, dtype=np.int32)
         self.h.changeRowsBounds(r.size, r, np.full(r.size, -np.inf), np.asarray(hi, dtype=float))
-        if scols:
-            cc = np.asarray(scols, dtype=np.int32)
-            self.h.changeColsBounds(cc.size, cc, np.asarray(slo, dtype=float), np.asarray(shi, dtype=float))
+        if soft:
+            cc = np.fromiter(soft, dtype=np.int32, count=len(soft))
+            b = np.array(list(soft.values()), dtype=float)
+            self.h.changeColsBounds(cc.size, cc, b[:, 0].copy(), b[:, 1].copy())
 
     def set_col_upper(self, col: int, value: float) -> None:
         """Tighten the upper bound of a base column [its units]."""
@@ -337,11 +340,13 @@ class NodeLp:
         integer columns the node problem is solved to a zero gap and the value is HiGHS'
         dual bound (at most the cost of the solution)."""
         new = set(forced)
-        self._set(self.forced - new, False)
-        self._set(new - self.forced, True)
+        self._set(self.forced - new, new - self.forced)
         self.forced = new
         h, K = self.h, self.hs.HighsModelStatus
-        h.setOptionValue("time_limit", float(max(time_limit, 1e-3)) if np.isfinite(time_limit) else np.inf)
+        limit = float(max(time_limit, 1e-3)) if np.isfinite(time_limit) else np.inf
+        if limit != self._time_limit:
+            h.setOptionValue("time_limit", limit)
+            self._time_limit = limit
         if basis is not None:
             h.setBasis(basis)
         t = time.perf_counter()

@@ -28,7 +28,7 @@ pair of configurations for :meth:`~uavtraj.milp.model.MilpBuilder.add_switched_d
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 
 import numpy as np
 
@@ -226,14 +226,20 @@ def coarse_reach_bounds(s0: np.ndarray, N: int, dt: float, v_bound: np.ndarray, 
     return lo, hi
 
 
-def _support(radius: np.ndarray, n_sides: int, a: np.ndarray) -> np.ndarray:
-    """Support function ``max_{w in P} a.w`` of circumscribed ``N_C``-gons of the given radii.
-
-    ``radius`` (...,) broadcasts against ``a`` (..., 2).
-    """
+@lru_cache(maxsize=16)
+def _unit_vertices(n_sides: int) -> np.ndarray:
+    """Vertices of the ``N_C``-gon circumscribed about the unit circle, (N_C, 2) (read only)."""
     th = 2.0 * np.pi * (np.arange(1, n_sides + 1) + 0.5) / n_sides
-    vert = np.column_stack([np.cos(th), np.sin(th)]) / np.cos(np.pi / n_sides)   # unit-radius vertices
-    return np.asarray(radius) * np.max(np.einsum("...j,kj->...k", a, vert), axis=-1)
+    vert = np.column_stack([np.cos(th), np.sin(th)]) / np.cos(np.pi / n_sides)
+    vert.flags.writeable = False
+    return vert
+
+
+def _support_both(n_sides: int, a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``max_k a.w_k`` and ``max_k (-a).w_k`` over the unit polygon's vertices (one product for both:
+    negating ``a`` negates every product exactly)."""
+    e = np.einsum("...j,kj->...k", a, _unit_vertices(n_sides))
+    return np.max(e, axis=-1), -np.min(e, axis=-1)
 
 
 def reach_ranges(d: Disjunction, lay: "Layout", s0: np.ndarray, v_max: np.ndarray, a_max: np.ndarray, *,
@@ -272,9 +278,11 @@ def reach_ranges(d: Disjunction, lay: "Layout", s0: np.ndarray, v_max: np.ndarra
     # the row's coefficients as a 2-vector on (x, y) or (vx, vy)
     G, K, L = cols.shape
     comp = np.where(ok[..., None], Cc % 2, 0)
-    gi, ki, _ = np.indices((G, K, L))
+    gi, ki = np.indices((G, K))
     a2 = np.zeros((G, K, 2))
-    np.add.at(a2, (gi.ravel(), ki.ravel(), comp.ravel()), np.where(ok[..., None], d.vals, 0.0).ravel())
+    w = np.where(ok[..., None], d.vals, 0.0)
+    for ll in range(L):                 # one entry per row and slice: the sums in the order of the entries
+        a2[gi, ki, comp[..., ll]] += w[..., ll]
     p = np.where(ok, P[..., 0], 0)
     i = np.where(ok, I[..., 0], 0).astype(float)
     vel = kind[..., 0] == 1
@@ -282,17 +290,18 @@ def reach_ranges(d: Disjunction, lay: "Layout", s0: np.ndarray, v_max: np.ndarra
     x0, v0 = s0[p][..., :2], s0[p][..., 2:]
     amax, vmax = np.asarray(a_max, dtype=float)[p], np.asarray(v_max, dtype=float)[p]
 
-    def up(a):     # max of a.z over the reachable set, (G, K)
-        hu = _support(amax, n_accel, a)
-        hv = _support(vmax, n_speed, a)
+    su, su_neg = _support_both(n_accel, a2)
+    sv, sv_neg = (su, su_neg) if n_speed == n_accel else _support_both(n_speed, a2)
+
+    def up(a, hu, hv):     # max of a.z over the reachable set, (G, K); hu, hv the polygons' supports
         av0 = np.sum(a * v0, axis=-1)
         ax0 = np.sum(a * x0, axis=-1)
         v_hi = np.minimum(av0 + i * dt * hu, hv)
         x_hi = np.minimum(ax0 + i * dt * av0 + 0.5 * (i * dt) ** 2 * hu, ax0 + i * dt * hv)
         return np.where(vel, v_hi, x_hi)
 
-    hi = np.where(ok, up(a2), np.inf)
-    lo = np.where(ok, -up(-a2), -np.inf)
+    hi = np.where(ok, up(a2, amax * su, vmax * sv), np.inf)
+    lo = np.where(ok, -up(-a2, amax * su_neg, vmax * sv_neg), -np.inf)
     return lo, hi
 
 

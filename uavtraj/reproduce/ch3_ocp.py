@@ -491,7 +491,7 @@ def _certificate_data(profile: str) -> dict[str, Any]:
     return out
 
 
-@register("table-3.2", "Two equal radars, scenario 1: downrange separation P varied (table 3.2)", page="ocp",
+@register("table-3.2", "Two equal radars, scenario 1: downrange separation P varied (table 3.2)", page="ocp", group="ch3 table-3.2",
           figures=_figures("fig_3_10", "fig_3_12"),
           extra_figures={"mesh_refinement": _mesh_refinement, "forward_deviation": _forward_deviation})
 def table_3_2(profile: str) -> Result:
@@ -509,7 +509,7 @@ def table_3_2(profile: str) -> Result:
     return res
 
 
-@register("table-3.3", "Two equal radars, scenario 2: crossrange separation Q varied (table 3.3)", page="ocp",
+@register("table-3.3", "Two equal radars, scenario 2: crossrange separation Q varied (table 3.3)", page="ocp", group="ch3 table-3.3",
           figures=_figures("fig_3_14", "fig_3_16"),
           extra_figures={"detour": _detour, "multistart_paths": _multistart_paths})
 def table_3_3(profile: str) -> Result:
@@ -570,7 +570,7 @@ def _detour_data(profile: str) -> dict[str, Any]:
     return out
 
 
-@register("table-3.4", "Two equal radars, scenario 3: end-point separation R varied (table 3.4)", page="ocp",
+@register("table-3.4", "Two equal radars, scenario 3: end-point separation R varied (table 3.4)", page="ocp", group="ch3 table-3.4",
           figures=_figures("fig_3_18", "fig_3_20"))
 def table_3_4(profile: str) -> Result:
     return _table("table-3.4", "Two equal radars, scenario 3: end-point separation R varied (table 3.4)", 3, profile)
@@ -695,7 +695,9 @@ def _figure_target(fid: str, title: str, source: str, what: str) -> None:
         return res
 
     target.__qualname__ = target.__name__ = "fig_" + fid[4:].replace(".", "_")
-    register(fid, title, page="ocp", figures=_figures(name))(target)
+    # a figure and the target it is drawn from share one process of the prefetch (computed once)
+    group = f"ch3 {fid}" if source.isdigit() else f"ch3 {source}"
+    register(fid, title, page="ocp", figures=_figures(name), group=group)(target)
 
 
 for _fid, _title, _source, _what in (
