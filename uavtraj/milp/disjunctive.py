@@ -203,6 +203,14 @@ class _Certificate:
         return DisjunctiveOutcome(status, self.x, self.incumbent, lb, float(gap), elapsed, nodes, lps, message)
 
 
+def _by_family(groups) -> dict[int, list[int]]:
+    """``(family, group)`` pairs as the list of groups of each family."""
+    out: dict[int, list[int]] = {}
+    for (f, g) in groups:
+        out.setdefault(f, []).append(g)
+    return out
+
+
 def _limit(options: SolverOptions, t0: float, nodes: int) -> str:
     """The limit that ends the search before another node ("" if none): the node budget first."""
     if options.node_limit and nodes >= options.node_limit:
@@ -417,12 +425,12 @@ class _Search:
         alternatives ``poss``, the violated group with the fewest alternatives (ties: the
         most violated)."""
         best, key = (-1, -1, 0.0), (-np.inf, -np.inf)
+        by_family = _by_family(forced_groups)
         for f, d in enumerate(self.fams):
-            v = np.min(d.violation(x), axis=1)
+            v = d.violation(x).min(axis=1)
             v[self.trivial[f]] = -np.inf
-            for (ff, g) in forced_groups:
-                if ff == f:
-                    v[g] = -np.inf
+            if f in by_family:
+                v[by_family[f]] = -np.inf
             bad = v > self.tol
             if not bad.any():
                 continue
@@ -460,13 +468,13 @@ class _Search:
     def _units(self, forced: tuple, plo: np.ndarray, phi: np.ndarray) -> tuple | None:
         """The free groups left with one possible alternative, forced to it; None when one has none."""
         poss = self.prop.possible(plo, phi)
-        fixed = {(f, g) for (f, g, _) in forced}
+        fixed = _by_family((f, g) for (f, g, _) in forced)
         units = []
         for f, P in enumerate(poss):
             cnt = P.sum(axis=1)
             free = ~self.trivial[f]
-            if fixed:
-                free[[g for (ff, g) in fixed if ff == f]] = False
+            if f in fixed:
+                free[fixed[f]] = False
             if np.any(free & (cnt == 0)):
                 return None
             units.extend((f, int(g), int(np.argmax(P[g]))) for g in np.flatnonzero(free & (cnt == 1)))

@@ -197,7 +197,7 @@ class Disjunction:
 
     def violation(self, x: np.ndarray, m: np.ndarray | None = None) -> np.ndarray:
         """``a.z + c m - beta`` at model point ``x`` (soft variables at ``m``, default best) -> (G, K)."""
-        lin = np.sum(self.vals * x[self.cols], axis=-1)
+        lin = (self.vals * x[self.cols]).sum(axis=-1)
         return lin + (self._best_term if m is None else self._m_term(m)) - self.rhs
 
     def satisfied(self, x: np.ndarray, tol: float = 1e-6) -> np.ndarray:
