@@ -2,9 +2,11 @@
 
 Inside :func:`baseline`, :mod:`uavtraj.milp.disjunctive` searches as it did before:
 :meth:`Propagator.possible` recomputes every answer from :meth:`row_range` (both interval
-ends), and :meth:`Disjunction.violation` recomputes the soft term at every call. The search
-explores the same nodes with the same LPs, so a plan made inside it must equal the plan
-made outside it (``bench_milp.py`` checks that).
+ends), and :meth:`Disjunction.violation` recomputes the soft term at every call; and every
+:class:`~uavtraj.milp.problem.TrajectoryProblem` builds its base model anew (no template
+kept: point mass, polygons and 1-norm rows assembled, and split by the node LP, at every
+step). The search explores the same nodes with the same LPs, so a plan made inside it must
+equal the plan made outside it (``bench_milp.py`` checks that).
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ from contextlib import contextmanager
 
 import numpy as np
 
-from uavtraj.milp import disjunctive
+from uavtraj.milp import disjunctive, problem
 from uavtraj.milp._propagation import Propagator
 from uavtraj.milp.model import Disjunction
 
@@ -43,9 +45,10 @@ def _violation(self: Disjunction, x: np.ndarray, m: np.ndarray | None = None) ->
 @contextmanager
 def baseline():
     """Run the disjunctive search (and so every receding-horizon step) as the baseline does."""
-    saved = disjunctive.Propagator, Disjunction.violation
-    disjunctive.Propagator, Disjunction.violation = BaselinePropagator, _violation
+    saved = disjunctive.Propagator, Disjunction.violation, problem._TEMPLATE_SLOTS
+    disjunctive.Propagator, Disjunction.violation, problem._TEMPLATE_SLOTS = BaselinePropagator, _violation, 0
+    problem._TEMPLATES.clear()
     try:
         yield
     finally:
-        disjunctive.Propagator, Disjunction.violation = saved
+        disjunctive.Propagator, Disjunction.violation, problem._TEMPLATE_SLOTS = saved

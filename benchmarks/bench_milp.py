@@ -16,10 +16,12 @@ cost-to-go: per-step solve time p50/p95/max and total computation against the fl
 of the last UAV (thesis 27,844 s for 1,286 s).  First (``--ex2-compare S``, default 600 s of
 flight; ``--only-compare`` for it alone) the receding-horizon step solver is timed side by side
 against its baseline before the speed-up (``_rhc_baseline.py``: the same plan) and against the
-step solver when the speed goal was set (HiGHS, lazy rounds, 0.5 s per step: another plan).
+step solver when the speed goal was set (HiGHS, lazy rounds, 0.5 s per step: another plan); then
+(``--single-compare N``, default 4) the first random scenarios of ex-4.12, one UAV each, against
+the same baseline (CPU time, alternated twice).
 
     python benchmarks/bench_milp.py [--limit S] [--ex2-time S] [--skip-three | --only-three] [--skip-highs] [--skip-ex2]
-                                    [--ex2-compare S] [--only-compare]
+                                    [--ex2-compare S] [--single-compare N] [--only-compare]
 
 Every run prints its cost, its proven lower bound and the relative gap computed from them
 (``(cost - bound) / cost``, the true gap of the certificate; an "optimal" run stopped within
@@ -107,6 +109,36 @@ def compare_steps(seconds: float) -> None:
           f"load average {os.getloadavg()[0]:.2f}")
 
 
+def compare_single(n: int) -> None:
+    """The random scenarios of ex-4.12 (4.12, Table 4.2: one UAV, dynamic boundaries, 5 x 1 s, the
+    registry's node budget), the first ``n``: CPU time of ``plan_receding`` with the library's step
+    solver and with its baseline (``_rhc_baseline``: the base model built at every step), alternated
+    twice in one run; the plans must be identical."""
+    from uavtraj.scenario import random_scenarios
+
+    scs = random_scenarios("dynamic", n, 0)
+    cfg = RhcConfig.table_4_2(dt=1.0, max_time=4000.0, stall_time=None, node_limit=NODE_BUDGET, cost_to_go="none")
+    print(f"\nex-4.12's first {n} random scenarios (one UAV, dynamic boundaries, {NODE_BUDGET} node LPs per step): "
+          f"the step solver against its baseline (load average {os.getloadavg()[0]:.2f})")
+    cpu: dict[str, list[float]] = {"new": [], "baseline": []}
+    plans: dict[str, list] = {}
+    for label in ("new", "baseline", "new", "baseline"):
+        t0 = time.process_time()
+        if label == "baseline":
+            with baseline():
+                res = [plan_receding(sc, cfg, progress=False) for sc in scs]
+        else:
+            res = [plan_receding(sc, cfg, progress=False) for sc in scs]
+        cpu[label].append(time.process_time() - t0)
+        plans.setdefault(label, res)
+        steps = sum(len(r.steps) for r in res)
+        print(f"  {label:9s} CPU {cpu[label][-1]:7.1f} s  {steps} steps, arrived {sum(bool(r.reached[0]) for r in res)}/{n}")
+    same = all(np.array_equal(a.positions, b.positions) and list(a.step_status) == list(b.step_status)
+               for a, b in zip(plans["new"], plans["baseline"]))
+    print(f"  new / baseline = {min(cpu['new']) / min(cpu['baseline']):.2f} (best of two each; plans identical: "
+          f"{same}); load average {os.getloadavg()[0]:.2f}")
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--limit", type=float, default=600.0, help="time limit per fixed-horizon solve [s]")
@@ -117,11 +149,15 @@ def main() -> None:
     p.add_argument("--skip-ex2", action="store_true", help="skip Example 2")
     p.add_argument("--ex2-compare", type=float, default=600.0,
                    help="simulated time of the Example 2 step-solver comparison with the baseline [s] (0: skip)")
-    p.add_argument("--only-compare", action="store_true", help="only the Example 2 step-solver comparison")
+    p.add_argument("--only-compare", action="store_true", help="only the step-solver comparisons")
+    p.add_argument("--single-compare", type=int, default=4,
+                   help="random ex-4.12 scenarios of the one-UAV step-solver comparison (0: skip)")
     args = p.parse_args()
     print(f"load average at start: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
     if args.ex2_compare > 0:
         compare_steps(args.ex2_compare)
+    if args.single_compare > 0:
+        compare_single(args.single_compare)
     if args.only_compare:
         print(f"load average at the end: {os.getloadavg()[0]:.2f}")
         return

@@ -165,3 +165,72 @@ def test_unreachable_terminal_is_reported_infeasible():
                            terminal=[[100_000.0, 0.0]])
     sol = pb.solve()
     assert sol.status == "infeasible" and not sol.feasible
+
+
+def _fresh(*args, **kw):
+    """A problem built without a template (as every problem was before templates were kept)."""
+    from uavtraj.milp import problem as P
+
+    saved = P._TEMPLATE_SLOTS
+    P._TEMPLATES.clear()
+    P._TEMPLATE_SLOTS = 0
+    try:
+        return TrajectoryProblem(*args, **kw)
+    finally:
+        P._TEMPLATE_SLOTS = saved
+        P._TEMPLATES.clear()
+
+
+def _dyn(pb):
+    pb.add(C.dynamic_boxes(pb.layout, np.array([[2500.0, 300.0], [6000.0, -900.0]]), np.array([800.0, 1200.0]),
+                           np.array([[1.0, 0.0]]), np.array([50.0]), np.array([70.0])))
+    return pb
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_a_problem_from_the_template_is_the_problem_built_anew(seed):
+    """The base model copied from a template (built from another initial and target state) and the
+    node LP handed to HiGHS equal, array for array, those of a problem built from scratch."""
+    from uavtraj.milp._node_lp import NodeLp
+    from uavtraj.milp._highs import SolverOptions as SO
+
+    rng = np.random.default_rng(seed)
+    kw = dict(v_min=100.0, q=(1.0, 1.0, 0.0, 0.0), r=(1.0, 1.0), p=(5.0, 5.0, 1.0, 1.0))
+
+    def state():     # a speed the minimum speed of 100 m/s allows at once
+        v, th = rng.uniform(150, 250), rng.uniform(-1.0, 1.0)
+        return np.array([[*rng.uniform(-3000, 3000, 2), v * np.cos(th), v * np.sin(th)]])
+
+    first = TrajectoryProblem(state(), [[9000.0, 0.0, 0.0, 0.0]], 6, 1.0, 300.0, 10.0, **kw)   # makes the template
+    s0, sf = state(), np.array([[*rng.uniform(5000, 9000, 2), 0.0, 0.0]])
+    a = _dyn(TrajectoryProblem(s0, sf, 6, 1.0, 300.0, 10.0, **kw))
+    b = _dyn(_fresh(s0, sf, 6, 1.0, 300.0, 10.0, **kw))
+    assert a.template is first.template and b.template is not first.template
+    ma, mb = a.base.build(), b.base.build()
+    for f in ("c", "lb", "ub", "rl", "ru", "integer"):
+        assert np.array_equal(getattr(ma, f), getattr(mb, f)), f
+    assert (ma.A != mb.A).nnz == 0 and np.array_equal(ma.A.indptr, mb.A.indptr)
+    for da, db in zip(a.disjunctions, b.disjunctions):       # the minimum speed's and the boxes' reachable ranges
+        assert np.array_equal(da.reach[0], db.reach[0]) and np.array_equal(da.reach[1], db.reach[1])
+    la, lb_ = (NodeLp(pb, pb.disjunctions, pb.trivial(), SO()).h.getLp() for pb in (a, b))
+    for f in ("col_cost_", "col_lower_", "col_upper_", "row_lower_", "row_upper_"):
+        assert np.array_equal(np.asarray(getattr(la, f)), np.asarray(getattr(lb_, f))), f
+    for f in ("start_", "index_", "value_"):
+        assert np.array_equal(np.asarray(getattr(la.a_matrix_, f)), np.asarray(getattr(lb_.a_matrix_, f))), f
+    sa, sb = a.solve(method="disjunctive"), b.solve(method="disjunctive")
+    assert sa.status == sb.status == "optimal" and sa.objective == sb.objective
+    assert np.array_equal(sa.states, sb.states)
+
+
+def test_a_changed_base_model_leaves_the_template_alone():
+    """Rows added to one problem's base model (the waypoint visits do) reach neither the template nor
+    the next problem of the same shape, and that problem's node LP does not use the template's rows."""
+    pb = TrajectoryProblem([[0.0, 0.0, 100.0, 0.0]], [[3000.0, 0.0, 0.0, 0.0]], 8, 1.0, 300.0, 10.0)
+    m, n = pb.base.m, pb.base.n
+    x = pb.base.add_vars(1, lb=0.0, ub=1.0)
+    pb.base.add_rows(np.array([[int(x[0]), int(pb.layout.s[0, 3, 0])]]), np.array([1.0, 1.0]), hi=5000.0)
+    assert pb.base.build().A.shape == (m + 1, n + 1)
+    nxt = TrajectoryProblem([[50.0, 0.0, 100.0, 0.0]], [[3000.0, 0.0, 0.0, 0.0]], 8, 1.0, 300.0, 10.0)
+    assert nxt.template is pb.template
+    assert (nxt.base.m, nxt.base.n) == (m, n) and nxt.base.build().A.shape == (m, n)
+    assert pb.base.build().A is not nxt.base.build().A

@@ -263,6 +263,14 @@ def reach_ranges(d: Disjunction, lay: "Layout", s0: np.ndarray, v_max: np.ndarra
     -------
     (lo, hi) each (G, K), or None when no row qualifies.
     """
+    geom = _reach_geometry(d, lay, v_max, a_max, n_speed=n_speed, n_accel=n_accel)
+    return None if geom is None else _reach_from(geom, s0, lay.dt)
+
+
+def _reach_geometry(d: Disjunction, lay: "Layout", v_max: np.ndarray, a_max: np.ndarray, *,
+                    n_speed: int, n_accel: int) -> tuple | None:
+    """What :func:`reach_ranges` needs besides the initial states: the rows that qualify, their
+    vehicle, step and kind, their 2-vectors and the polygons' supports in both directions."""
     inv_p, inv_i, inv_c = lay.state_of
     n = inv_p.size
     cols = d.cols
@@ -286,12 +294,16 @@ def reach_ranges(d: Disjunction, lay: "Layout", s0: np.ndarray, v_max: np.ndarra
     p = np.where(ok, P[..., 0], 0)
     i = np.where(ok, I[..., 0], 0).astype(float)
     vel = kind[..., 0] == 1
-    dt = lay.dt
-    x0, v0 = s0[p][..., :2], s0[p][..., 2:]
     amax, vmax = np.asarray(a_max, dtype=float)[p], np.asarray(v_max, dtype=float)[p]
-
     su, su_neg = _support_both(n_accel, a2)
     sv, sv_neg = (su, su_neg) if n_speed == n_accel else _support_both(n_speed, a2)
+    return ok, p, i, vel, a2, (amax * su, vmax * sv), (amax * su_neg, vmax * sv_neg)
+
+
+def _reach_from(geom: tuple, s0: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """The ranges of :func:`reach_ranges` from its geometry (:func:`_reach_geometry`) and the initial states."""
+    ok, p, i, vel, a2, pos, neg = geom
+    x0, v0 = s0[p][..., :2], s0[p][..., 2:]
 
     def up(a, hu, hv):     # max of a.z over the reachable set, (G, K); hu, hv the polygons' supports
         av0 = np.sum(a * v0, axis=-1)
@@ -300,8 +312,8 @@ def reach_ranges(d: Disjunction, lay: "Layout", s0: np.ndarray, v_max: np.ndarra
         x_hi = np.minimum(ax0 + i * dt * av0 + 0.5 * (i * dt) ** 2 * hu, ax0 + i * dt * hv)
         return np.where(vel, v_hi, x_hi)
 
-    hi = np.where(ok, up(a2, amax * su, vmax * sv), np.inf)
-    lo = np.where(ok, -up(-a2, amax * su_neg, vmax * sv_neg), -np.inf)
+    hi = np.where(ok, up(a2, *pos), np.inf)
+    lo = np.where(ok, -up(-a2, *neg), -np.inf)
     return lo, hi
 
 

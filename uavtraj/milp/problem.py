@@ -30,6 +30,7 @@ True
 
 from __future__ import annotations
 
+import copy
 import threading
 import time
 from collections import OrderedDict
@@ -254,7 +255,22 @@ class TrajectoryProblem:
         self.base = b
         self.disjunctions: list[Disjunction] = []
         if vmin is not None and np.any(vmin > 0):
-            self.add(C.min_speed(self.layout, vmin, self.n_speed))
+            self._add_min_speed(vmin)
+
+    def _add_min_speed(self, vmin: np.ndarray) -> None:
+        """The minimum-speed family (4.5.14): its rows and their geometry come from the template
+        (they do not depend on the initial state), their reachable ranges from this problem's."""
+        key = ("min_speed", vmin.tobytes())
+        if key not in self.template.memo:
+            d0 = C.min_speed(self.layout, vmin, self.n_speed)
+            geom = C._reach_geometry(d0, self.layout, self.v_max, self.a_max, n_speed=self.n_speed,
+                                     n_accel=self.n_accel) if self.state_bounds else None
+            self.template.memo[key] = (d0, geom)
+        d0, geom = self.template.memo[key]
+        d = copy.copy(d0)
+        if self.state_bounds and geom is not None:
+            d.reach = C._reach_from(geom, self.s0, self.dt)
+        self.add(d)
 
     @property
     def n_base(self) -> int:
