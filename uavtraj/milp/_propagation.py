@@ -43,6 +43,7 @@ class Propagator:
         lay = problem.layout
         self.lb, self.ub = lb, ub
         self._memo: dict[tuple, list[np.ndarray]] = {}
+        self._count_memo: dict[int, tuple] = {}              # id of an answer of possible -> (answer, counts)
         self.pcols = lay.s[..., :2]                               # (NV, N+1, 2)
         rvlo, rvhi = problem.reach_velocity                       # constraints.reach_bounds of the problem
         vlo = np.maximum(rvlo, lb[lay.s[..., 2:]])
@@ -125,4 +126,14 @@ class Propagator:
             self._memo.pop(next(iter(self._memo)))
         self._memo[key] = out
         return out
+
+    def counts(self, out: list[np.ndarray]) -> list[np.ndarray]:
+        """Per family, (G,): how many alternatives of each group are possible in ``out``, an answer of
+        :meth:`possible` (computed once per answer; shared arrays)."""
+        key = id(out)
+        if self._count_memo.get(key, (None,))[0] is not out:
+            if len(self._count_memo) >= _MEMO:
+                self._count_memo.pop(next(iter(self._count_memo)))
+            self._count_memo[key] = (out, [P.sum(axis=1) for P in out])
+        return self._count_memo[key][1]
 

@@ -40,7 +40,7 @@ One 10 km box between a UAV and its goal: the aim is the nearer corner, inflated
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 

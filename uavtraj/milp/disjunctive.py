@@ -270,6 +270,7 @@ class _Search:
         self.fams = problem.disjunctions
         self.lb, self.ub = problem.base.lb.copy(), problem.base.ub.copy()
         self.trivial = [d.always_satisfied(self.lb, self.ub) for d in self.fams]
+        self.nontrivial = [~t for t in self.trivial]
         self.lp = NodeLp(problem, self.fams, self.trivial, options, split=devices.split, drop_redundant=devices.split)
         self.prop = Propagator(problem, self.fams, self.lb, self.ub)
         self.cert = _Certificate(options)
@@ -468,11 +469,12 @@ class _Search:
     def _units(self, forced: tuple, plo: np.ndarray, phi: np.ndarray) -> tuple | None:
         """The free groups left with one possible alternative, forced to it; None when one has none."""
         poss = self.prop.possible(plo, phi)
+        counts = self.prop.counts(poss)
         fixed = _by_family((f, g) for (f, g, _) in forced)
         units = []
         for f, P in enumerate(poss):
-            cnt = P.sum(axis=1)
-            free = ~self.trivial[f]
+            cnt = counts[f]
+            free = self.nontrivial[f].copy()
             if f in fixed:
                 free[fixed[f]] = False
             if np.any(free & (cnt == 0)):

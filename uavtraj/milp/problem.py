@@ -361,7 +361,6 @@ class TrajectoryProblem:
                                    o.message, gap=o.gap)
         if method != "highs":
             raise ScenarioError(f"method must be 'highs' or 'disjunctive', got {method!r}", "method")
-        nf = len(self.disjunctions)
         if lazy and not isinstance(bigm, str):
             raise ScenarioError("lazy enforcement needs bigm='tight'", "bigm")
         if not lazy:
