@@ -289,7 +289,7 @@ def test_split_product_and_row_drop_equal_the_sparse_algebra(seed):
     lp.split = (sc, wc, None, None, t0, None, None)
     x = rng.normal(size=n)
     assert np.array_equal(lp._unsplit(x), T @ x + t0)
-    # _redundant and _stack against the CSR arithmetic and the row slicing they replace
+    # _kept_rows and _stack against the CSR arithmetic and the row slicing they replace
     lb, ub = -rng.uniform(0, 5, n), rng.uniform(0, 5, n)
     ub[rng.choice(n, 3)] = np.inf
     m0 = m - 1                                            # the last row is a disjunction's: never dropped
@@ -307,7 +307,7 @@ def test_split_product_and_row_drop_equal_the_sparse_algebra(seed):
     keep = np.concatenate([~red, [True]])
     assert 0 < red.sum() < m0                             # the case drops some rows and keeps others
     Ab, D = A.tocsr()[:m0].tocsc(), A.tocsr()[m0:].tocsc()
-    assert np.array_equal(lp._redundant(Ab, lb, ub, m0), ~red)
+    assert np.array_equal(lp._kept_rows(Ab, lb, ub, m0), ~red)
     B = NodeLp._stack(Ab, ~red, D)
     want = A.tocsr()[keep].tocsc()
     want.sort_indices()

@@ -90,7 +90,7 @@ class NodeLp:
         self.split = None
         if split:
             Ab, D, c, lb, ub = self._split(problem, Ab, D, c, lb, ub)
-        keep = self._redundant(Ab, lb, ub, m0) if drop_redundant else np.ones(m0, dtype=bool)
+        keep = self._kept_rows(Ab, lb, ub, m0) if drop_redundant else np.ones(m0, dtype=bool)
         A = self._stack(Ab, keep, D)
         integ = np.zeros(A.shape[1], dtype=np.int32)
         integ[: self.n] = base.integer
@@ -266,7 +266,7 @@ class NodeLp:
         lb2[wc[k]] = np.maximum(target[k] - zhi[k], 0.0)
         ub2[wc[k]] = np.maximum(target[k] - zlo[k], 0.0)
 
-    def _redundant(self, Ab: sp.csc_matrix, lb, ub, m0: int) -> np.ndarray:
+    def _kept_rows(self, Ab: sp.csc_matrix, lb, ub, m0: int) -> np.ndarray:
         """The base rows to keep: those that do not hold for every point within the column bounds
         (exact); drops the others from ``rl, ru`` and renumbers ``row_of``."""
         Ab = Ab.tocsc()
