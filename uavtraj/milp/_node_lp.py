@@ -21,6 +21,11 @@ from ._highs import SolverOptions, _new_highs
 __all__ = ["NodeLp"]
 
 
+def _columns(A: sp.csc_matrix) -> np.ndarray:
+    """The column of every stored entry of a CSC matrix, in storage order."""
+    return np.repeat(np.arange(A.shape[1]), np.diff(A.indptr))
+
+
 def _times_split(A: sp.csc_matrix, sc: np.ndarray, wc: np.ndarray) -> sp.csc_matrix:
     """``A @ T`` of :meth:`NodeLp._split` in canonical CSC form, without a sparse product.
 
@@ -31,7 +36,7 @@ def _times_split(A: sp.csc_matrix, sc: np.ndarray, wc: np.ndarray) -> sp.csc_mat
     A = A.tocsc()
     A.sort_indices()
     n = A.shape[1]
-    col = np.repeat(np.arange(n), np.diff(A.indptr))
+    col = _columns(A)
     row, val = A.indices.astype(np.int64), A.data
     partner = np.full(n, -1, dtype=np.int64)
     partner[wc] = sc                     # column wc_k also receives -A[:, sc_k]
@@ -85,7 +90,7 @@ class NodeLp:
         self.integer = bool(base.n_integer)
         m0 = base.A.shape[0]
         tpl = getattr(problem, "template", None)
-        self._memo = tpl.memo if tpl is not None and base.A is tpl.builder.build().A else {}
+        self._memo = tpl.memo if tpl is not None and base.A is tpl.matrix else {}
         Ab, D, c, lb, ub = self._assemble(base, fams, trivial)
         self.split = None
         if split:
@@ -169,8 +174,8 @@ class NodeLp:
         new_row = np.cumsum(keep) - 1
         mk = int(new_row[-1]) + 1 if keep.size else 0
         entry = keep[Ab.indices]
-        bcol = np.repeat(np.arange(Ab.shape[1]), np.diff(Ab.indptr))[entry]
-        dcol = np.repeat(np.arange(n), np.diff(D.indptr))
+        bcol = _columns(Ab)[entry]
+        dcol = _columns(D)
         col = np.concatenate([bcol, dcol])
         order = np.argsort(col, kind="stable")        # per column: the base rows, then D's
         rows = np.concatenate([new_row[Ab.indices[entry]], D.indices.astype(np.int64) + mk])[order]
@@ -271,7 +276,7 @@ class NodeLp:
         (exact); drops the others from ``rl, ru`` and renumbers ``row_of``."""
         Ab = Ab.tocsc()
         Ab.sort_indices()
-        col = np.repeat(np.arange(Ab.shape[1]), np.diff(Ab.indptr))
+        col = _columns(Ab)
         row, v = Ab.indices, Ab.data
         ubf = np.where(np.isfinite(ub), ub, 1e300)[col]
         lbf = np.where(np.isfinite(lb), lb, -1e300)[col]

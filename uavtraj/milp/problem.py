@@ -114,6 +114,8 @@ class _Template:
         The 1-norm slack columns.
     target_block : int
         Block of the rows ``s - w <= s_f`` (the next block holds ``-s - w <= -s_f``); -1 without a cost.
+    matrix : scipy.sparse.csc_matrix
+        The base model's constraint matrix, shared by the copies that add no rows.
     memo : dict
         What the node LP derives from the rows alone (:class:`~uavtraj.milp._node_lp.NodeLp`).
     """
@@ -123,6 +125,7 @@ class _Template:
     w: np.ndarray | None
     v: np.ndarray | None
     target_block: int
+    matrix: Any
     memo: dict = field(default_factory=dict)
 
 
@@ -151,8 +154,7 @@ def _template(pb: "TrajectoryProblem", costed: bool, q, r, p) -> _Template:
     if costed:
         block = b.n_blocks
         w, v = C.one_norm_cost(b, lay, pb.s_final, q, r, p)
-    b.build()                                  # assembles the matrix the copies share
-    tpl = _Template(b, lay, w, v, block)
+    tpl = _Template(b, lay, w, v, block, b.build().A)     # assembled once: the copies share it
     with _TEMPLATE_LOCK:
         _TEMPLATES[key] = tpl
         while len(_TEMPLATES) > _TEMPLATE_SLOTS:

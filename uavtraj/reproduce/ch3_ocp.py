@@ -491,8 +491,8 @@ def _certificate_data(profile: str) -> dict[str, Any]:
     return out
 
 
-@register("table-3.2", "Two equal radars, scenario 1: downrange separation P varied (table 3.2)", page="ocp", group="ch3 table-3.2",
-          figures=_figures("fig_3_10", "fig_3_12"),
+@register("table-3.2", "Two equal radars, scenario 1: downrange separation P varied (table 3.2)", page="ocp",
+          group="ch3 table-3.2", figures=_figures("fig_3_10", "fig_3_12"),
           extra_figures={"mesh_refinement": _mesh_refinement, "forward_deviation": _forward_deviation})
 def table_3_2(profile: str) -> Result:
     res = _table("table-3.2", "Two equal radars, scenario 1: downrange separation P varied (table 3.2)", 1, profile)
@@ -509,8 +509,8 @@ def table_3_2(profile: str) -> Result:
     return res
 
 
-@register("table-3.3", "Two equal radars, scenario 2: crossrange separation Q varied (table 3.3)", page="ocp", group="ch3 table-3.3",
-          figures=_figures("fig_3_14", "fig_3_16"),
+@register("table-3.3", "Two equal radars, scenario 2: crossrange separation Q varied (table 3.3)", page="ocp",
+          group="ch3 table-3.3", figures=_figures("fig_3_14", "fig_3_16"),
           extra_figures={"detour": _detour, "multistart_paths": _multistart_paths})
 def table_3_3(profile: str) -> Result:
     res = _table("table-3.3", "Two equal radars, scenario 2: crossrange separation Q varied (table 3.3)", 2, profile)
@@ -570,8 +570,8 @@ def _detour_data(profile: str) -> dict[str, Any]:
     return out
 
 
-@register("table-3.4", "Two equal radars, scenario 3: end-point separation R varied (table 3.4)", page="ocp", group="ch3 table-3.4",
-          figures=_figures("fig_3_18", "fig_3_20"))
+@register("table-3.4", "Two equal radars, scenario 3: end-point separation R varied (table 3.4)", page="ocp",
+          group="ch3 table-3.4", figures=_figures("fig_3_18", "fig_3_20"))
 def table_3_4(profile: str) -> Result:
     return _table("table-3.4", "Two equal radars, scenario 3: end-point separation R varied (table 3.4)", 3, profile)
 
