@@ -2,7 +2,8 @@
 
 Inside :func:`baseline`, :mod:`uavtraj.milp.disjunctive` searches as it did before:
 :meth:`Propagator.possible` recomputes every answer from :meth:`row_range` (both interval
-ends), and :meth:`Disjunction.violation` recomputes the soft term at every call; and every
+ends), :meth:`Disjunction.violation` recomputes the soft term at every call and is called
+family by family (no flat array of all groups); and every
 :class:`~uavtraj.milp.problem.TrajectoryProblem` builds its base model anew (no template
 kept: point mass, polygons and 1-norm rows assembled, and split by the node LP, at every
 step). The search explores the same nodes with the same LPs, so a plan made inside it must
@@ -45,10 +46,12 @@ def _violation(self: Disjunction, x: np.ndarray, m: np.ndarray | None = None) ->
 @contextmanager
 def baseline():
     """Run the disjunctive search (and so every receding-horizon step) as the baseline does."""
-    saved = disjunctive.Propagator, Disjunction.violation, problem._TEMPLATE_SLOTS
+    saved = disjunctive.Propagator, Disjunction.violation, problem._TEMPLATE_SLOTS, disjunctive._FlatGroups.fits
     disjunctive.Propagator, Disjunction.violation, problem._TEMPLATE_SLOTS = BaselinePropagator, _violation, 0
+    disjunctive._FlatGroups.fits = staticmethod(lambda fams: False)
     problem._TEMPLATES.clear()
     try:
         yield
     finally:
-        disjunctive.Propagator, Disjunction.violation, problem._TEMPLATE_SLOTS = saved
+        (disjunctive.Propagator, Disjunction.violation, problem._TEMPLATE_SLOTS,
+         disjunctive._FlatGroups.fits) = saved

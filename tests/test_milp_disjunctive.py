@@ -314,3 +314,49 @@ def test_split_product_and_row_drop_equal_the_sparse_algebra(seed):
     assert np.array_equal(B.indptr, want.indptr) and np.array_equal(B.indices, want.indices)
     assert np.array_equal(B.data, want.data) and np.array_equal(lp.ru, ru[keep]) and np.array_equal(lp.rl, rl[keep])
     assert lp.row_of[0][0, 0] == int(keep.sum()) - 1
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_flat_groups_choose_what_the_family_loop_chooses(seed):
+    """_worst and _units over _FlatGroups (all families in one array) against the loop over the
+    families, on random points and node bounds of a two-UAV problem with hard boxes (one term per
+    row), soft collisions and minimum speeds (two terms)."""
+    from uavtraj.milp.disjunctive import _Devices, _Search
+
+    rng = np.random.default_rng(seed)
+    s0 = np.array([[0.0, 0.0, 150.0, 0.0], [0.0, 3000.0, 150.0, -20.0]])
+    sf = np.array([[9000.0, 3000.0, 0.0, 0.0], [9000.0, 0.0, 0.0, 0.0]])
+    pb = TrajectoryProblem(s0, sf, N=12, dt=2.0, v_max=300.0, a_max=10.0, n_speed=8, n_accel=8)
+    pb.add(C.boxes(pb.layout, np.array([[2000.0, 4000.0, 500.0, 2500.0], [5000.0, 6000.0, -1000.0, 800.0]])))
+    pb.add(C.collisions(pb.layout, (600.0, 600.0), soft=True, weight=0.5))
+    pb.add(C.min_speed(pb.layout, np.array([100.0, 100.0]), 8))
+    search = _Search(pb, SolverOptions(), _Devices(), tol=1e-6, plunge=0)
+    assert search.flat is not None and search.flat.n == sum(int(t.sum()) for t in search.nontrivial) > 0
+    groups = [(f, int(g)) for f, t in enumerate(search.nontrivial) for g in np.flatnonzero(t)]
+    assert len({f for f, _ in groups}) == 3
+    lo = np.where(np.isfinite(search.lb), search.lb, -1e4)
+    hi = np.where(np.isfinite(search.ub), search.ub, 1e4)
+    plo0, phi0 = search.prop.root()
+    flat, branched, with_units, closed = search.flat, set(), 0, 0
+    for _ in range(40):
+        x = rng.uniform(lo, hi)
+        pick = rng.random(len(groups)) < 0.3
+        forced_groups = {gr for gr, p in zip(groups, pick) if p}
+        forced = tuple((f, g, int(rng.integers(0, search.fams[f].shape[1]))) for f, g in sorted(forced_groups))
+        a = search._worst(x, forced_groups)
+        search.flat = None
+        b = search._worst(x, forced_groups)
+        search.flat = flat
+        assert a == b
+        branched.add(a[0])
+        # node bounds: a random sub-box of the root's position bounds
+        t = np.sort(rng.uniform(0, 1, (2,) + plo0.shape), axis=0)
+        plo, phi = plo0 + t[0] * (phi0 - plo0), plo0 + t[1] * (phi0 - plo0)
+        u = search._units(forced, plo, phi)
+        search.flat = None
+        v = search._units(forced, plo, phi)
+        search.flat = flat
+        assert u == v
+        with_units += bool(u)
+        closed += u is None
+    assert len(branched - {-1}) >= 2 and with_units > 0 and closed > 0   # the draws reach every branch of both

@@ -58,7 +58,9 @@ big-M model; ``benchmarks/bench_milp.py`` times them on Example 1):
 
 The search is :class:`_Search` (its pool of nodes, the root and its symmetry cut, one node,
 branching) with the switches of these devices in :class:`_Devices`; the certificate is
-:class:`_Certificate`.  The first implementation, which built and solved every node LP from
+:class:`_Certificate`; the groups that are not trivial, of all families, are one flat array
+(:class:`_FlatGroups`), so choosing the group to branch on and the groups to force is one
+computation per node.  The first implementation, which built and solved every node LP from
 scratch, is the benchmark's baseline (``benchmarks/_disjunctive_rebuild.py``).
 
 Examples
@@ -211,6 +213,70 @@ def _by_family(groups) -> dict[int, list[int]]:
     return out
 
 
+class _FlatGroups:
+    """The groups of every family that are not trivial, flattened in family order (one array for all).
+
+    Violations and possible-alternative counts of all families are then one computation
+    each instead of one per family.  Rows have at most two terms (padded with a zero
+    coefficient), so each row's sum is one addition in either order and every value equals
+    :meth:`Disjunction.violation`'s (a zero may change sign).
+
+    Parameters
+    ----------
+    fams : list of Disjunction
+    nontrivial : list of ndarray of bool
+        Per family, (G,): the groups that are not trivial.
+    """
+
+    L = 2                                            #: terms per row (the most any family may have here)
+
+    def __init__(self, fams, nontrivial) -> None:
+        cols, vals, term, rhs, fam, grp, size = [], [], [], [], [], [], []
+        self.pos: list[np.ndarray] = []              # per family, (G,): flat index of each group (-1: trivial)
+        start = 0
+        for f, d in enumerate(fams):
+            g = np.flatnonzero(nontrivial[f])
+            G, K, L = d.cols.shape
+            c = np.zeros((g.size, K, self.L), dtype=np.int64)
+            v = np.zeros((g.size, K, self.L))
+            c[..., :L], v[..., :L] = d.cols[g], d.vals[g]
+            cols.append(c.reshape(-1, self.L))
+            vals.append(v.reshape(-1, self.L))
+            term.append(np.broadcast_to(d._best_term, (G, K))[g].ravel())
+            rhs.append(d.rhs[g].ravel())
+            fam.append(np.full(g.size, f, dtype=np.int64))
+            grp.append(g)
+            size.append(np.full(g.size, K, dtype=np.int64))
+            pos = np.full(G, -1, dtype=np.int64)
+            pos[g] = start + np.arange(g.size)
+            self.pos.append(pos)
+            start += g.size
+        cat = (lambda parts, dt: np.concatenate(parts) if parts else np.zeros(0, dt))
+        self.cols = cat(cols, np.int64).reshape(-1, self.L)
+        self.vals = cat(vals, float).reshape(-1, self.L)
+        self.term, self.rhs = cat(term, float), cat(rhs, float)
+        self.family, self.group = cat(fam, np.int64), cat(grp, np.int64)
+        self.starts = np.concatenate([[0], np.cumsum(cat(size, np.int64))[:-1]]).astype(np.int64)
+        self.n = int(self.family.size)
+
+    @staticmethod
+    def fits(fams) -> bool:
+        """Whether every family's rows have at most :attr:`L` terms."""
+        return all(d.cols.shape[2] <= _FlatGroups.L for d in fams)
+
+    def group_violation(self, x: np.ndarray) -> np.ndarray:
+        """Per flat group, the least ``a.z + c m - beta`` of its alternatives at ``x`` (soft variables at
+        their best values) -> (n,)."""
+        if not self.n:
+            return np.zeros(0)
+        lin = (self.vals * x[self.cols]).sum(axis=-1)
+        return np.minimum.reduceat((lin + self.term) - self.rhs, self.starts)
+
+    def index(self, groups) -> list[int]:
+        """Flat indices of ``(family, group)`` pairs (groups that are not trivial)."""
+        return [int(self.pos[f][g]) for (f, g) in groups]
+
+
 def _limit(options: SolverOptions, t0: float, nodes: int) -> str:
     """The limit that ends the search before another node ("" if none): the node budget first."""
     if options.node_limit and nodes >= options.node_limit:
@@ -271,6 +337,8 @@ class _Search:
         self.lb, self.ub = problem.base.lb.copy(), problem.base.ub.copy()
         self.trivial = [d.always_satisfied(self.lb, self.ub) for d in self.fams]
         self.nontrivial = [~t for t in self.trivial]
+        self.flat = _FlatGroups(self.fams, self.nontrivial) if _FlatGroups.fits(self.fams) else None
+        self._flat_counts: tuple = (None, None)    # (answer of possible, its counts per flat group)
         self.lp = NodeLp(problem, self.fams, self.trivial, options, split=devices.split, drop_redundant=devices.split)
         self.prop = Propagator(problem, self.fams, self.lb, self.ub)
         self.cert = _Certificate(options)
@@ -425,6 +493,8 @@ class _Search:
         The most violated one; with ``branching="fewest"`` and the node's possible
         alternatives ``poss``, the violated group with the fewest alternatives (ties: the
         most violated)."""
+        if self.flat is not None and not (self.dev.branching == "fewest" and poss is not None):
+            return self._worst_flat(x, forced_groups)
         best, key = (-1, -1, 0.0), (-np.inf, -np.inf)
         by_family = _by_family(forced_groups)
         for f, d in enumerate(self.fams):
@@ -448,6 +518,19 @@ class _Search:
                 best, key = (f, g, float(v[g])), k_
         return best
 
+    def _worst_flat(self, x: np.ndarray, forced_groups: set) -> tuple[int, int, float]:
+        """:meth:`_worst` with the most violated group over :class:`_FlatGroups` (the same choice: the
+        first family, then the first group, of the greatest violation)."""
+        v = self.flat.group_violation(x)
+        if forced_groups:
+            v[self.flat.index(forced_groups)] = -np.inf
+        if not v.size:
+            return -1, -1, 0.0
+        i = int(np.argmax(v))
+        if not v[i] > self.tol:
+            return -1, -1, 0.0
+        return int(self.flat.family[i]), int(self.flat.group[i]), float(v[i])
+
     def _settle(self, forced: tuple, plo: np.ndarray, phi: np.ndarray, new: tuple):
         """Add ``new`` to a node; propagate; force groups left with one alternative.
 
@@ -469,6 +552,8 @@ class _Search:
     def _units(self, forced: tuple, plo: np.ndarray, phi: np.ndarray) -> tuple | None:
         """The free groups left with one possible alternative, forced to it; None when one has none."""
         poss = self.prop.possible(plo, phi)
+        if self.flat is not None:
+            return self._units_flat(forced, poss)
         counts = self.prop.counts(poss)
         fixed = _by_family((f, g) for (f, g, _) in forced)
         units = []
@@ -481,6 +566,24 @@ class _Search:
                 return None
             units.extend((f, int(g), int(np.argmax(P[g]))) for g in np.flatnonzero(free & (cnt == 1)))
         return tuple(units)
+
+    def _units_flat(self, forced: tuple, poss: list[np.ndarray]) -> tuple | None:
+        """:meth:`_units` over :class:`_FlatGroups` (the same units, in the same order)."""
+        if self._flat_counts[0] is not poss:
+            counts = self.prop.counts(poss)
+            fl = self.flat
+            cnt = np.concatenate([counts[f][fl.group[fl.family == f]] for f in range(len(poss))]) if fl.n else \
+                np.zeros(0, dtype=np.int64)
+            self._flat_counts = (poss, cnt)
+        cnt = self._flat_counts[1]
+        free = np.ones(cnt.size, dtype=bool)
+        if forced:
+            free[self.flat.index((f, g) for (f, g, _) in forced)] = False
+        if np.any(free & (cnt == 0)):
+            return None
+        fl = self.flat
+        return tuple((int(fl.family[i]), int(fl.group[i]), int(np.argmax(poss[fl.family[i]][fl.group[i]])))
+                     for i in np.flatnonzero(free & (cnt == 1)))
 
     # -- branching ----------------------------------------------------------------------
     def _children(self, forced: tuple, plo, phi, x: np.ndarray, f: int, g: int) -> list[tuple]:
