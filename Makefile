@@ -78,7 +78,7 @@ $(CHROMIUM):
 TEST_CACHE := $(CURDIR)/build/test-cache
 
 test: $(VENV)/.installed-test+book+dask | $(CHROMIUM)
-	UAVTRAJ_TEST_CACHE=$(TEST_CACHE) $(BIN)/python -m pytest -n $(JOBS) -m "not book"
+	UAVTRAJ_TEST_CACHE=$(TEST_CACHE) $(BIN)/python -m pytest -n $(JOBS) --dist loadgroup -m "not book"
 	UAVTRAJ_CACHE=$(TEST_CACHE) $(MAKE) --no-print-directory book-quick
 	UAVTRAJ_CHROMIUM=$(CHROMIUM) $(BIN)/python -m pytest -m book
 

@@ -16,6 +16,10 @@ from derivations.__main__ import main
 from derivations._claims import Claim, equal_to, perturb, zero_modulo_relations
 
 
+#: One xdist worker runs this module (``--dist loadgroup``), so the verdicts are computed once.
+pytestmark = pytest.mark.xdist_group("derivations")
+
+
 @pytest.fixture(scope="module")
 def verdicts():
     return derivations.all_verdicts()
