@@ -18,7 +18,9 @@ flight; ``--only-compare`` for it alone) the receding-horizon step solver is tim
 against its baseline before the speed-up (``_rhc_baseline.py``: the same plan) and against the
 step solver when the speed goal was set (HiGHS, lazy rounds, 0.5 s per step: another plan); then
 (``--single-compare N``, default 4) the first random scenarios of ex-4.12, one UAV each, against
-the same baseline (CPU time, alternated twice).
+the same baseline (CPU time, alternated twice).  Both comparisons also print the floor: the
+time HiGHS itself spends in the node LPs (:func:`highs_clock`), which no step solver that makes
+the same plan can go below.
 
     python benchmarks/bench_milp.py [--limit S] [--ex2-time S] [--skip-three | --only-three] [--skip-highs] [--skip-ex2]
                                     [--ex2-compare S] [--single-compare N] [--only-compare]
@@ -33,6 +35,7 @@ from __future__ import annotations
 import argparse
 import os
 import time
+from contextlib import contextmanager
 from dataclasses import replace
 from types import SimpleNamespace
 
@@ -40,6 +43,7 @@ import numpy as np
 
 from uavtraj.milp import SolverOptions, TrajectoryProblem, example_1, example_2
 from uavtraj.milp import constraints as C
+from uavtraj.milp._node_lp import NodeLp
 from uavtraj.milp.fixed import threat_rects
 from uavtraj.milp.rhc import NODE_BUDGET, RhcConfig, _initial_state, plan_receding
 
@@ -82,6 +86,36 @@ def _ex2_summary(res) -> str:
     return f"arrived {int(np.count_nonzero(res.reached))}/3, km to the goal {np.round(left, 1).tolist()}"
 
 
+@contextmanager
+def highs_clock():
+    """Time spent inside HiGHS' ``run`` by every node LP solved within (``NodeLp.lp_time``) [s].
+
+    Yields a one-element list that holds the sum.  The LPs, their bases and so HiGHS' pivots
+    are those of the plan, so a step solver that makes the same plan spends at least this long:
+    it is the floor of any speed-up that leaves the plans as they are."""
+    total = [0.0]
+    orig = NodeLp.solve
+
+    def solve(self, *args, **kwargs):
+        before = self.lp_time
+        try:
+            return orig(self, *args, **kwargs)
+        finally:
+            total[0] += self.lp_time - before
+
+    NodeLp.solve = solve
+    try:
+        yield total
+    finally:
+        NodeLp.solve = orig
+
+
+def _floor(label: str, lp: float, new: float, base: float) -> str:
+    return (f"  {label}: HiGHS' own LP time {lp:.1f} s of the new run's {new:.1f} s ({lp / new:.0%}); with the same "
+            f"plan no step solver takes less, so new / baseline cannot fall below {lp / base:.2f} "
+            f"(a speed-up of at most {new / lp:.2f}x over the new run)")
+
+
 def compare_steps(seconds: float) -> None:
     """Example 2, Table 4.1, the first ``seconds`` of flight: wall time of ``plan_receding`` with the
     library's step solver (the registry's node budget), with its baseline before the speed-up
@@ -90,16 +124,17 @@ def compare_steps(seconds: float) -> None:
     cfg = RhcConfig.table_4_1(max_time=seconds, node_limit=NODE_BUDGET, stall_time=None)
     print(f"Example 2 (4.11), Table 4.1, first {seconds:.0f} s of flight: the step solver (disjunctive, {NODE_BUDGET} "
           f"node LPs per step) against its baselines (load average {os.getloadavg()[0]:.2f})")
-    walls, plans = {}, {}
+    walls, plans, lp = {}, {}, {}
     runs = (("new", cfg), ("baseline", cfg), ("HiGHS, 0.5 s/step", replace(cfg, **FILING)), ("new again", cfg))
     for label, c in runs:
         t0 = time.perf_counter()
-        if label == "baseline":
-            with baseline():
+        with highs_clock() as clock:
+            if label == "baseline":
+                with baseline():
+                    res = plan_receding(example_2(), c, progress=False)
+            else:
                 res = plan_receding(example_2(), c, progress=False)
-        else:
-            res = plan_receding(example_2(), c, progress=False)
-        walls[label], plans[label] = time.perf_counter() - t0, res
+        walls[label], plans[label], lp[label] = time.perf_counter() - t0, res, clock[0]
         print(f"  {label:18s} wall {walls[label]:7.1f} s  statuses {res.counts()}  {_ex2_summary(res)}")
     new = min(walls["new"], walls["new again"])
     same = all(np.array_equal(plans[k].positions, plans["baseline"].positions)
@@ -107,6 +142,8 @@ def compare_steps(seconds: float) -> None:
     print(f"  new / baseline = {new / walls['baseline']:.2f} (best of the two new runs; plans identical: {same}); "
           f"new / HiGHS at 0.5 s per step = {new / walls['HiGHS, 0.5 s/step']:.2f}; "
           f"load average {os.getloadavg()[0]:.2f}")
+    best = min(("new", "new again"), key=walls.get)
+    print(_floor("the floor", lp[best], walls[best], walls["baseline"]))
 
 
 def compare_single(n: int) -> None:
@@ -121,15 +158,18 @@ def compare_single(n: int) -> None:
     print(f"\nex-4.12's first {n} random scenarios (one UAV, dynamic boundaries, {NODE_BUDGET} node LPs per step): "
           f"the step solver against its baseline (load average {os.getloadavg()[0]:.2f})")
     cpu: dict[str, list[float]] = {"new": [], "baseline": []}
+    lp: dict[str, list[float]] = {"new": [], "baseline": []}
     plans: dict[str, list] = {}
     for label in ("new", "baseline", "new", "baseline"):
         t0 = time.process_time()
-        if label == "baseline":
-            with baseline():
+        with highs_clock() as clock:
+            if label == "baseline":
+                with baseline():
+                    res = [plan_receding(sc, cfg, progress=False) for sc in scs]
+            else:
                 res = [plan_receding(sc, cfg, progress=False) for sc in scs]
-        else:
-            res = [plan_receding(sc, cfg, progress=False) for sc in scs]
         cpu[label].append(time.process_time() - t0)
+        lp[label].append(clock[0])
         plans.setdefault(label, res)
         steps = sum(len(r.steps) for r in res)
         print(f"  {label:9s} CPU {cpu[label][-1]:7.1f} s  {steps} steps, arrived {sum(bool(r.reached[0]) for r in res)}/{n}")
@@ -137,6 +177,8 @@ def compare_single(n: int) -> None:
                for a, b in zip(plans["new"], plans["baseline"]))
     print(f"  new / baseline = {min(cpu['new']) / min(cpu['baseline']):.2f} (best of two each; plans identical: "
           f"{same}); load average {os.getloadavg()[0]:.2f}")
+    i = int(np.argmin(cpu["new"]))
+    print(_floor("the floor", lp["new"][i], cpu["new"][i], min(cpu["baseline"])))
 
 
 def main() -> None:
