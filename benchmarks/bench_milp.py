@@ -19,8 +19,8 @@ against its baseline before the speed-up (``_rhc_baseline.py``: the same plan) a
 step solver when the speed goal was set (HiGHS, lazy rounds, 0.5 s per step: another plan); then
 (``--single-compare N``, default 4) the first random scenarios of ex-4.12, one UAV each, against
 the same baseline (CPU time, alternated twice).  Both comparisons also print the floor: the
-time HiGHS itself spends in the node LPs (:func:`highs_clock`), which no step solver that makes
-the same plan can go below.
+time HiGHS itself spends in the node LPs (:func:`highs_clock`), which no step solver that solves
+the same node LPs (the search that makes the same plan under the node budget) can go below.
 
     python benchmarks/bench_milp.py [--limit S] [--ex2-time S] [--skip-three | --only-three] [--skip-highs] [--skip-ex2]
                                     [--ex2-compare S] [--single-compare N] [--only-compare]
@@ -91,8 +91,8 @@ def highs_clock():
     """Time spent inside HiGHS' ``run`` by every node LP solved within (``NodeLp.lp_time``) [s].
 
     Yields a one-element list that holds the sum.  The LPs, their bases and so HiGHS' pivots
-    are those of the plan, so a step solver that makes the same plan spends at least this long:
-    it is the floor of any speed-up that leaves the plans as they are."""
+    are those of the plan, so a step solver that solves the same LPs spends at least this long:
+    it is the floor of any speed-up that keeps the search, and so the plans, as they are."""
     total = [0.0]
     orig = NodeLp.solve
 
@@ -112,7 +112,7 @@ def highs_clock():
 
 def _floor(label: str, lp: float, new: float, base: float) -> str:
     return (f"  {label}: HiGHS' own LP time {lp:.1f} s of the new run's {new:.1f} s ({lp / new:.0%}); with the same "
-            f"plan no step solver takes less, so new / baseline cannot fall below {lp / base:.2f} "
+            f"node LPs no step solver takes less, so new / baseline cannot fall below {lp / base:.2f} "
             f"(a speed-up of at most {new / lp:.2f}x over the new run)")
 
 
