@@ -236,10 +236,10 @@ class _FlatGroups:
         start = 0
         for f, d in enumerate(fams):
             g = np.flatnonzero(nontrivial[f])
-            G, K, L = d.cols.shape
+            G, K, terms = d.cols.shape
             c = np.zeros((g.size, K, self.L), dtype=np.int64)
             v = np.zeros((g.size, K, self.L))
-            c[..., :L], v[..., :L] = d.cols[g], d.vals[g]
+            c[..., :terms], v[..., :terms] = d.cols[g], d.vals[g]
             cols.append(c.reshape(-1, self.L))
             vals.append(v.reshape(-1, self.L))
             term.append(np.broadcast_to(d._best_term, (G, K))[g].ravel())
@@ -338,7 +338,6 @@ class _Search:
         self.trivial = [d.always_satisfied(self.lb, self.ub) for d in self.fams]
         self.nontrivial = [~t for t in self.trivial]
         self.flat = _FlatGroups(self.fams, self.nontrivial) if _FlatGroups.fits(self.fams) else None
-        self._flat_counts: tuple = (None, None)    # (answer of possible, its counts per flat group)
         self.lp = NodeLp(problem, self.fams, self.trivial, options, split=devices.split, drop_redundant=devices.split)
         self.prop = Propagator(problem, self.fams, self.lb, self.ub)
         self.cert = _Certificate(options)
@@ -569,19 +568,14 @@ class _Search:
 
     def _units_flat(self, forced: tuple, poss: list[np.ndarray]) -> tuple | None:
         """:meth:`_units` over :class:`_FlatGroups` (the same units, in the same order)."""
-        if self._flat_counts[0] is not poss:
-            counts = self.prop.counts(poss)
-            fl = self.flat
-            cnt = np.concatenate([counts[f][fl.group[fl.family == f]] for f in range(len(poss))]) if fl.n else \
-                np.zeros(0, dtype=np.int64)
-            self._flat_counts = (poss, cnt)
-        cnt = self._flat_counts[1]
+        fl = self.flat
+        counts = self.prop.counts(poss)             # counted once per answer of possible
+        cnt = np.concatenate([c[nt] for c, nt in zip(counts, self.nontrivial)]) if fl.n else np.zeros(0, np.int64)
         free = np.ones(cnt.size, dtype=bool)
         if forced:
-            free[self.flat.index((f, g) for (f, g, _) in forced)] = False
+            free[fl.index((f, g) for (f, g, _) in forced)] = False
         if np.any(free & (cnt == 0)):
             return None
-        fl = self.flat
         return tuple((int(fl.family[i]), int(fl.group[i]), int(np.argmax(poss[fl.family[i]][fl.group[i]])))
                      for i in np.flatnonzero(free & (cnt == 1)))
 
