@@ -9,8 +9,10 @@ A :class:`Claim` holds
   ``derived`` - the form we derived, shown beside the printed one.
 
 The verdict is ``confirmed`` when the printed form passes, ``erratum`` (or
-``convention``, for an unstated assumption of the thesis) when it fails and the
-correction passes, and ``mismatch`` when neither passes: that is a defect of ours.
+``convention``, for an unstated assumption of the thesis, or ``transcription``, when the
+text around the equation shows that the conversion of the printed thesis lost a
+symbol) when it fails and the correction passes, and ``mismatch`` when neither passes:
+that is a defect of ours.
 :meth:`Claim.verdict` accepts substituted expressions, so a test can feed a
 deliberately wrong form and watch the verdict turn to ``mismatch``.
 
@@ -32,10 +34,12 @@ import sympy as sp
 
 from ._core import Verdict
 
-__all__ = ["Claim", "equal_to", "holds", "all_of", "perturb", "latex", "sample_points", "zero_modulo_relations",
-           "Outcome", "verdicts"]
+__all__ = ["Claim", "KINDS", "equal_to", "holds", "all_of", "perturb", "latex", "sample_points",
+           "zero_modulo_relations", "Outcome", "verdicts"]
 
 Outcome = tuple[bool, str]
+#: statuses a claim whose printed form fails (and whose correction passes) can have
+KINDS = ("erratum", "transcription", "convention")
 Expr = Any  # a SymPy expression, Matrix, Eq or tuple of them
 
 _UNSET = object()
@@ -318,7 +322,10 @@ class Claim:
         For errata and conventions: what the difference changes.
     kind : str
         Status when the printed form fails and the correction passes:
-        ``"erratum"`` or ``"convention"``.
+        ``"erratum"``, ``"transcription"`` or ``"convention"``.
+    why : str
+        For ``kind="transcription"`` (required there): where the thesis' own text has the
+        correct form, the evidence that the conversion, not the author, is at fault.
     display : callable, optional
         Returns ``(printed, derived)`` (expressions or LaTeX strings) to show instead of
         the tested expressions, for forms too long to read.
@@ -333,6 +340,14 @@ class Claim:
     consequence: str = ""
     kind: str = "erratum"
     display: Callable[[], tuple[Any, Any]] | None = None
+    why: str = ""
+
+    def __post_init__(self) -> None:
+        if self.kind not in KINDS:
+            raise ValueError(f"kind must be one of {KINDS}, got {self.kind!r}")
+        if (self.kind == "transcription") != bool(self.why):
+            raise ValueError(f"{self.equation}: a transcription needs the evidence (why=...), and only a transcription "
+                             "has one")
 
     def verdict(self, printed: Any = _UNSET, corrected: Any = _UNSET) -> Verdict:
         """Judge the claim; ``printed`` / ``corrected`` substitute expressions (for tests).
@@ -362,6 +377,8 @@ class Claim:
                            f"{self.how} Printed form fails ({note}) and so does our correction ({note_c}).",
                            latex(p), latex(c))
         detail = f"{self.how} Printed form fails: {note}. Corrected form: {note_c}."
+        if self.why:
+            detail += f" Transcription: {self.why}"
         if self.consequence:
             detail += f" Consequence: {self.consequence}"
         return Verdict(self.equation, self.kind, detail, latex(p if dp is None else dp), latex(c if dd is None else dd))

@@ -17,9 +17,13 @@ __all__ = ["Verdict", "STATUSES", "all_verdicts", "cached_verdicts", "topic_modu
 
 #: ``confirmed``: the printed equation follows from its premises.
 #: ``erratum``: it does not; ``derived`` holds the correct form.
+#: ``transcription``: it does not as the text reads, but the fault is most likely the
+#: conversion of the printed thesis to text (a lost or misread exponent), not the author's:
+#: the text around it has the correct form, and the verdict's ``detail`` says where;
+#: ``derived`` holds the correct form.
 #: ``convention``: an unstated convention of the thesis, found and documented.
 #: ``mismatch``: a check of ours failed (a defect in this project, never expected).
-STATUSES = ("confirmed", "erratum", "convention", "mismatch")
+STATUSES = ("confirmed", "erratum", "transcription", "convention", "mismatch")
 
 
 @dataclass(frozen=True)
@@ -33,7 +37,8 @@ class Verdict:
     status : str
         One of :data:`STATUSES`.
     detail : str
-        What was checked and how; for errata the consequence.
+        What was checked and how; for errata the consequence (after ``Consequence:``), for a
+        transcription also the evidence in the thesis' text (after ``Transcription:``).
     printed : str
         LaTeX of the printed form.
     derived : str

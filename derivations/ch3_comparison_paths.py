@@ -106,8 +106,12 @@ def claims() -> tuple[Claim, ...]:
         Claim("3.7.86", lambda: a1 / d1 + a2 / d2, equal_to(lambda: a1 / d1**4 + a2 / d2**4),
               "Integrand of the two-radar index: the received power 3.7.85 (P_t/d^4) summed over both radars.",
               corrected=lambda: a1 / d1**4 + a2 / d2**4,
-              consequence=("typo (d for d^4; the text also refers to a non-existent eq. 3.3.25 for the discrete "
-                           "cost, meaning the unnumbered multi-radar remark after 3.3.24); the tables use 1/d^4.")),
+              kind="transcription",
+              why=("a lost exponent 4 on d_1(t) and d_2(t): the section opens with the received power of each radar, "
+                   "3.7.85, P_r = P_t/d^4, just above, and every other cost of the chapter (3.3.21, 3.6.78) has "
+                   "d^4."),
+              consequence=("none: the tables use 1/d^4 (the text also refers to a non-existent eq. 3.3.25 for the "
+                           "discrete cost, meaning the unnumbered multi-radar remark after 3.3.24).")),
         Claim("3.8.89-3.8.91", lambda: -(x - xm) / m + ym, holds(equidistant, "equidistance"),
               "Every point (x, y_perp(x)) of the printed bisector must be equidistant from both radars "
               "(|P-X_1|^2 - |P-X_2|^2 expanded to 0)."),
@@ -149,9 +153,16 @@ def claims() -> tuple[Claim, ...]:
               "centre (c_x, c_y) and D = |X_2 - X_1|.",
               corrected=lambda: _printed_3_8_107(xf, yf, _radius_printed()),
               display=lambda: (_intercept_display(xf, yf, True), _intercept_display(xf, yf)),
-              consequence=("the printed intercept scales the direction by sqrt(sqrt(a2/a1)) sqrt(1-sqrt(a2/a1)) D "
-                           "instead of the radius sqrt(sqrt(a2/a1)) D/(1-sqrt(a2/a1)) used in 3.8.107 (possibly a "
-                           "conversion artefact of the text): the printed point is not on the circle.")),
+              kind="transcription",
+              why=("a fraction read as a product: the text introduces the intercept as 'similarly' to the one "
+                   "from the start point, and that one (3.8.107-3.8.108) and the radius (3.8.105) have "
+                   "sqrt(sqrt(a2/a1))/(1-sqrt(a2/a1)) D, the bar of the fraction here read as the bar of a square "
+                   "root; the same equations show other conversion defects (sqrt(a2/a2) in 3.8.109, "
+                   "sqrt(a1/a1) in 3.8.108 and 3.8.110)."),
+              consequence=("read literally, the intercept scales the direction by sqrt(sqrt(a2/a1)) sqrt(1-sqrt(a2/a1)) "
+                           "D instead of the radius sqrt(sqrt(a2/a1)) D/(1-sqrt(a2/a1)), and the point is not on the "
+                           "circle; uavtraj.ocp.comparison joins both end points to the circle with the radius of "
+                           "3.8.105.")),
     )
 
 

@@ -165,7 +165,11 @@ def claims() -> tuple[Claim, ...]:
               "Integrand of J = int s/d^4 dt in polar coordinates: ds derived from x = R cos theta, y = R sin theta "
               "(ds^2 = R'^2 dtheta^2 + R^2 dtheta^2), dt = ds/v.",
               corrected=lambda: s / v * sp.sqrt(R**2 + Rp**2) / R**4,
-              consequence="typo: dR/dtheta must be squared (3.6.80 squares it), and the upper limit theta_j is theta_f."),
+              kind="transcription",
+              why=("a lost exponent: 3.6.80, a few lines further on, evaluates R^2 + (dR/dtheta)^2, the same "
+                   "square root, and is then put 'in (3.6.79)'; the upper limit theta_j for theta_f is another "
+                   "misread letter."),
+              consequence="none: 3.6.81 follows from the squared form."),
         Claim("3.6.80", lambda: R372 / sp.sin(3 * th + c1s),
               equal_to(lambda: sp.sqrt(R372**2 + sp.diff(R372, th) ** 2), domain={**_DOM, th: (0.0, 0.3)}),
               "sqrt(R^2 + R'^2) for R = C_2 sin(3 theta + C_1)^(1/3), where 0 < 3 theta + C_1 < pi."),

@@ -192,13 +192,22 @@ def claims() -> tuple[Claim, ...]:
               "The theorem's cost rate must follow the radar equation, d ln J / d ln d = -4.",
               corrected=lambda: s / d**4,
               display=lambda: (r"J = \frac{\alpha_i}{d_i^{\,i}}", r"J = \frac{\alpha_i}{d_i^{4}}"),
-              consequence="typo (d_i^i for d_i^4); the proof and the library use s/d^4."),
+              kind="transcription",
+              why=("the exponent i is a misread 4: the paragraph just before the theorem derives the radar "
+                   "equation, received over transmitted power = constant/d^4, and the first line of the proof "
+                   "(3.3.21) integrates alpha_i/d_i^4."),
+              consequence="none: the proof and the library use s/d^4."),
         Claim("3.3.23 (b)", lambda: completed(b_(1 + m)), equal_to(lambda: integrand(x), domain=_DOM),
               "Completing the square: the printed (1+m^2)^(-3/2) / (x^2 + 2 a x + b)^2 with the printed a, b "
               "compared with the integrand of 3.3.23 after substituting y = m x + c.",
               corrected=lambda: completed(b_(q)),
               display=lambda: (sp.Eq(sp.Symbol("b"), b_(1 + m)), sp.Eq(sp.Symbol("b"), b_(q))),
-              consequence="b must be divided by 1+m^2, not 1+m; the next line (b - a^2) uses the correct b."),
+              kind="transcription",
+              why=("a lost superscript 2: the line it abbreviates, and a in the same sentence, divide by 1+m^2 "
+                   "(the text writes m^{j^2}, the superscripts j and 2 stacked), and b - a^2 two lines further "
+                   "on divides the same b by 1+m^2; the same b also shows 'y i' for y_i, another conversion "
+                   "defect."),
+              consequence="none: b must be divided by 1+m^2, and the next line (b - a^2) and 3.3.24 are right."),
         Claim("3.3.23 (b - a^2)", lambda: ((c - yi + m * xi) / q) ** 2,
               equal_to(lambda: sp.expand(b_(q) - a_**2), domain=_DOM),
               "b - a^2 with the corrected b expanded and compared."),
@@ -207,7 +216,11 @@ def claims() -> tuple[Claim, ...]:
               "Prefactor after X = (x+a)/c and X = tan(theta): 1 / ((1+m^2)^(3/2) c^3) with c = K/(1+m^2), "
               "K = c^j - y_i + m x_i.",
               corrected=lambda: q ** sp.Rational(3, 2) / _K() ** 3,
-              consequence="typo (1+m) for (1+m^2) in two intermediate lines of the proof; the final 3.3.24 is right."),
+              kind="transcription",
+              why=("a lost superscript 2: the prefactor changes from (1+m^2) to (1+m) and back within one "
+                   "four-line computation (1+m in its first, second and fourth lines, 1+m^2 in its third), and "
+                   "the line before it (1/((1+m^2)^(3/2) c^3)) and the sum after it (3.3.24) have 1+m^2."),
+              consequence="none: the final 3.3.24 is right."),
         Claim("3.3.24 (bracket)", lambda: bracket_printed, equal_to(bracket_def),
               "The bracket from the integral of (1 + cos 2 theta)/2: (theta_2-theta_1) + (sin 2theta_2 - sin 2theta_1)/2."),
         Claim("3.3.24", closed_form, holds(is_integral, "derivative test"),
@@ -218,7 +231,10 @@ def claims() -> tuple[Claim, ...]:
               "The theorem statement's closed form (theta_2 with (1+m)) differentiated with respect to x_2.",
               corrected=closed_form,
               display=lambda: (sp.Eq(sp.Symbol("theta_2"), _theta(x2, 1 + m)), sp.Eq(sp.Symbol("theta_2"), _theta(x2, q))),
-              consequence="with (1+m) the formula is wrong for every sloped segment; the proof has 1+m^2."),
+              kind="transcription",
+              why=("a lost superscript 2: theta_1 in the line above has x_1 (1+m^2), and the proof's own theta_2, "
+                   "after 3.3.24, has x_2 (1+m^2)."),
+              consequence="read literally, the statement is wrong for every sloped segment; the proof has 1+m^2."),
         Claim("3.3.24 (orientation, vertical segments)", _endpoint_slope_form, holds(_matches_quadrature),
               "3.3.24 written with the end points (m, c from 3.3.24's definitions) compared with quadrature.",
               corrected=_endpoint_frame_form,

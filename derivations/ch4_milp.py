@@ -336,7 +336,7 @@ def _example_1_verdict() -> Verdict:
         "cannot hold either way: the problem is mirror-symmetric about y = 14 km (ex-4.9, forced-side rows).",
         printed=r"\hat J = \sum_{i=1}^{N-1} q^T \lvert s_i - s_f \rvert + \sum_{i=0}^{N-1} r^T \lvert u_i \rvert"
                 r" + p^T \lvert s_N - s_f \rvert,\ "
-                r"q, r, p\ 	ext{not printed}:\ J_{120} = 3013492.086 > J_{130} = 2691453.035",
+                r"q, r, p\ \text{not printed}:\ J_{120} = 3013492.086 > J_{130} = 2691453.035",
         derived=r"q = (1, 1, 0, 0),\ r = (1, 1),\ p = (100, 100, 0, 0)",
         topic="ch4_milp")
 

@@ -98,3 +98,40 @@ def test_every_results_bearing_thesis_item_is_computed_by_a_target():
     rows = reproduce.catalogue_rows(compute=False)
     missing = [r["id"] for r in rows if r["kind"] == "results" and r["target"] is None]
     assert not missing, f"thesis items with results but no target: {missing}"
+
+
+BIB = BOOK.parent / "references.bib"
+CITE = re.compile(r"\{cite(?::[pt])?\}`([^`]+)`")
+
+
+def _bibliography():
+    from pybtex.database import parse_file
+
+    return parse_file(str(BIB)).entries
+
+
+def test_every_citation_is_in_the_bibliography():
+    keys = set(_bibliography())
+    cited = set()
+    for md in BOOK.glob("*.md"):
+        for group in CITE.findall(md.read_text(encoding="utf-8")):
+            for key in (k.strip() for k in group.split(",")):
+                assert key in keys, f"book/{md.name} cites {key!r}, which references.bib lacks"
+                cited.add(key)
+    # the methods of others the library uses are cited somewhere
+    assert {"thesis", "bellingham2002", "sundials", "ipopt", "highs", "casadi", "qhull", "shapely",
+            "lozano1979", "bellman1958"} <= cited
+
+
+def test_the_thesis_is_cited_with_its_author():
+    entry = _bibliography()["thesis"]
+    assert [str(p) for p in entry.persons["author"]] == ["Kamal, Waseem"]
+    assert "Leicester" in entry.fields["howpublished"]
+
+
+@pytest.mark.parametrize("name", sorted(p.name for p in BOOK.glob("*.md")))
+def test_pages_speak_to_readers(name):
+    """No words about how the work was organised (issues, sessions, tickets, briefs) on a page."""
+    text = (BOOK / name).read_text(encoding="utf-8")
+    hits = re.findall(r"(?i)\b(?:issues?|sessions?|tickets?|briefs?|todo|fixme)\b", text)
+    assert not hits, f"book/{name}: {sorted(set(hits))}"

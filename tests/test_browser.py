@@ -3,7 +3,8 @@
 Debian's chromium (``/usr/bin/chromium``) driven by Playwright for Python with
 ``executable_path`` — no browser download.  Runs after the smoke build (``make test``
 calls it with ``-m book``).  Checks: no console errors or page errors, every image
-loads, MathJax renders the equations; saves screenshots of three key pages under
+loads, MathJax renders the equations; wide tables scroll inside their own box; the errata
+page fits its text column at 1280 px and 390 px; saves screenshots of three key pages under
 ``build/quick/_build/screenshots``.
 """
 
@@ -146,3 +147,72 @@ def test_wide_tables_scroll_inside_their_own_box(server, browser, width):
     assert not problems, "\n".join(problems)
     if width == 390:
         assert wide > 0, "no table is wider than a phone's column: the check above tested nothing"
+
+
+#: The errata page (``derivations._book.errata_markdown``): the page's and the viewport's width, the article's
+#: text column, and for every block its name (the bold equation), classes and box, the boxes of its paragraphs and
+#: of its display equations (MathJax containers).  A box: left, right, width, scrollWidth, clientWidth, overflow-x.
+_ERRATA_BOXES = """() => {
+  const article = document.querySelector('article.bd-article');
+  const col = article.getBoundingClientRect();
+  const box = e => { const r = e.getBoundingClientRect();
+    return [r.left, r.right, r.width, e.scrollWidth, e.clientWidth, getComputedStyle(e).overflowX]; };
+  return {page: document.documentElement.scrollWidth, viewport: window.innerWidth,
+          column: [col.left, col.right, col.width],
+          blocks: Array.from(article.querySelectorAll('div.uavtraj-erratum')).map(b => ({
+            name: b.querySelector(':scope > p strong').textContent.trim(), cls: b.className, box: box(b),
+            text: Array.from(b.querySelectorAll(':scope > p')).map(box),
+            eqs: Array.from(b.querySelectorAll('div.math mjx-container')).map(box)}))};
+}"""
+
+
+@pytest.fixture(scope="module")
+def errata_verdicts():
+    import derivations
+    from derivations._book import ERRATA_KINDS
+
+    return [v for v in derivations.cached_verdicts() if v.status in ERRATA_KINDS]
+
+
+@pytest.mark.parametrize("width", [1280, 390])
+def test_errata_page_fits_the_text_column(server, browser, errata_verdicts, width):
+    """One block per erratum, transcription and convention, as wide as the text column and never wider: the prose
+    wraps, no equation is cut off; at 1280 px every equation fits, at 390 px one wider than the column scrolls
+    inside its own box."""
+    page = browser.new_page(viewport={"width": width, "height": 900})
+    page.goto(f"{server}/errata.html", wait_until="networkidle")
+    page.wait_for_function("window.MathJax && MathJax.startup && MathJax.startup.promise", timeout=30_000)
+    page.evaluate("MathJax.startup.promise")
+    m = page.evaluate(_ERRATA_BOXES)
+    page.close()
+    assert m["page"] <= m["viewport"], f"the page scrolls sideways: {m['page']} px wide in a {m['viewport']} px window"
+    col_left, col_right, col_width = m["column"]
+    assert col_right <= m["viewport"] + 1
+    blocks = m["blocks"]
+    assert sorted(b["name"] for b in blocks) == sorted(v.equation for v in errata_verdicts)
+    for v in errata_verdicts:  # the block of a verdict carries its kind
+        assert v.status in next(b["cls"] for b in blocks if b["name"] == v.equation).split(), v.equation
+    problems = []
+    for b in blocks:
+        left, right, w, scroll, client, _ = b["box"]
+        if left < col_left - 1 or right > col_right + 1:
+            problems.append(f"{b['name']}: block [{left:.0f}, {right:.0f}] px outside the column [{col_left:.0f}, "
+                            f"{col_right:.0f}]")
+        if w < 0.85 * col_width:
+            problems.append(f"{b['name']}: block {w:.0f} px wide in a {col_width:.0f} px column")
+        if scroll > client + 1:
+            problems.append(f"{b['name']}: content {scroll} px wide spills out of its {client} px block")
+        for _, p_right, _, p_scroll, p_client, _ in b["text"]:
+            if p_right > right + 1 or p_scroll > p_client + 1:
+                problems.append(f"{b['name']}: a paragraph does not wrap ({p_scroll} px in {p_client} px)")
+        assert b["eqs"], f"{b['name']}: no equation rendered"
+        for _, e_right, _, e_scroll, e_client, overflow in b["eqs"]:
+            if e_right > right + 1:
+                problems.append(f"{b['name']}: an equation box ends at {e_right:.0f} px, its block at {right:.0f}")
+            if e_scroll > e_client + 1:
+                if width >= 1280:
+                    problems.append(f"{b['name']}: an equation needs {e_scroll} px, has {e_client} px at {width} px")
+                elif overflow not in ("auto", "scroll"):
+                    problems.append(f"{b['name']}: an equation {e_scroll} px wide is cut off at {e_client} px "
+                                    f"(overflow-x {overflow})")
+    assert not problems, "\n".join(problems)

@@ -51,21 +51,66 @@ def test_at_least_30_checked_and_none_fails(verdicts):
 
 def test_each_erratum_has_a_derived_correction(verdicts):
     for v in verdicts:
-        if v.status == "erratum" or (v.status == "convention" and v.topic.startswith("ch")):
+        if v.status in ("erratum", "transcription") or (v.status == "convention" and v.topic.startswith("ch")):
             assert v.derived and v.derived != v.printed, v.equation
-        if v.topic.startswith("ch") and v.status in ("erratum", "convention"):
+        if v.topic.startswith("ch") and v.status in ("erratum", "transcription", "convention"):
             assert "Corrected form:" in v.detail, v.equation  # the claim machinery checked the correction
 
 
 def test_known_errata_are_found(verdicts):
     status = {v.equation: v.status for v in verdicts}
-    assert status["Theorem 1 (statement, theta_2)"] == "erratum"
-    assert status["3.3.23 (b)"] == "erratum"
     assert status["3.3.24"] == "confirmed"  # the proof's last line is right ...
     assert status["3.3.24 (orientation, vertical segments)"] == "erratum"  # ... for x1 < x2 only
     assert status["7.5.21"] == "erratum" and status["7.5.20"] == "confirmed"
     assert status["6.3.1"] == "convention"
     assert status["3.6.81"] == "confirmed" and status["3.6.83"] == "confirmed"
+
+
+#: Decided by reading the thesis' text around each equation: a transcription is an equation whose correct form
+#: the surrounding text has (a lost or misread exponent, a fraction read as a product); an erratum is one whose
+#: failure the text does not contradict.
+ERRATA = {"3.3.24 (orientation, vertical segments)", "4.3.6", "4.4.10", "4.7.20", "4.12.37",
+          "4.11 (Example 2, fig. 4.9)", "5.3.2 step 8", "6.3.2 (backward DP)", "7.3 (conflict-area radius)",
+          "7.5.21", "7.6.22", "7.7.25"}
+TRANSCRIPTIONS = {"Theorem 1 (cost rate)", "Theorem 1 (statement, theta_2)", "3.3.23 (b)",
+                  "3.3.23 (prefactor after X = tan theta)", "3.6.79", "3.7.86", "3.8.109-3.8.110"}
+
+
+def test_errata_and_transcriptions_are_the_decided_ones(verdicts):
+    assert {v.equation for v in verdicts if v.status == "erratum"} == ERRATA
+    assert {v.equation for v in verdicts if v.status == "transcription"} == TRANSCRIPTIONS
+
+
+def test_a_transcription_says_where_the_text_has_the_correct_form(verdicts):
+    for v in verdicts:
+        why = _book._part(v.detail, "Transcription:")
+        if v.status == "transcription":
+            assert len(why) > 60 and "Consequence" not in why, v.equation
+            assert re.search(r"\d\.\d|proof|line|text", why), v.equation      # points at the thesis' own text
+        else:
+            assert not why, v.equation
+
+
+def test_a_transcription_claim_needs_its_evidence():
+    x = sp.Symbol("x")
+    with pytest.raises(ValueError, match="evidence"):
+        Claim("t", lambda: x**3, equal_to(x**2), "how", corrected=lambda: x**2, kind="transcription")
+    with pytest.raises(ValueError, match="evidence"):
+        Claim("t", lambda: x**3, equal_to(x**2), "how", corrected=lambda: x**2, why="the next line has x^2")
+    with pytest.raises(ValueError, match="kind"):
+        Claim("t", lambda: x**3, equal_to(x**2), "how", corrected=lambda: x**2, kind="typo")
+    v = Claim("t", lambda: x**3, equal_to(x**2), "how", corrected=lambda: x**2, kind="transcription",
+              why="the next line has x^2.", consequence="none.").verdict()
+    assert v.status == "transcription"
+    assert _book._part(v.detail, "Transcription:") == "the next line has x^2."
+    assert _book._part(v.detail, "Consequence:") == "none."
+
+
+def test_latex_has_no_control_characters(verdicts):
+    """A TeX command in a non-raw string ("\\text" written "\text") becomes a tab and the letters 'ext'."""
+    for v in verdicts:
+        for tex in (v.printed, v.derived):
+            assert not re.search(r"[\x00-\x1f]", tex.replace("\n", " ")), (v.equation, tex)
 
 
 def test_every_verdict_says_how_it_was_checked(verdicts):
@@ -113,7 +158,12 @@ def test_claim_statuses_follow_the_tests():
     assert Claim("t", lambda: x**2, right, "how").verdict().status == "confirmed"
     assert Claim("t", lambda: x**3, right, "how", corrected=lambda: x**2).verdict().status == "erratum"
     assert Claim("t", lambda: x**3, right, "how", corrected=lambda: x**2, kind="convention").verdict().status == "convention"
+    assert Claim("t", lambda: x**3, right, "how", corrected=lambda: x**2, kind="transcription",
+                 why="w").verdict().status == "transcription"
     assert Claim("t", lambda: x**3, right, "how").verdict().status == "mismatch"
+    # a transcription whose correction fails is still our defect
+    assert Claim("t", lambda: x**3, right, "how", corrected=lambda: x**4, kind="transcription",
+                 why="w").verdict().status == "mismatch"
 
 
 def test_json_output(capsys, verdicts):
@@ -173,15 +223,69 @@ def test_errata_page_picks_up_conventions_of_other_modules(monkeypatch, verdicts
     assert "table 3.2" in derivations.derivations_markdown(vs, 3)
 
 
-def test_errata_table_rows(verdicts):
+def _blocks(md: str) -> list[str]:
+    return re.findall(r"^```\{container\} uavtraj-erratum .*?^```$", md, flags=re.S | re.M)
+
+
+def test_errata_page_has_one_block_per_verdict(verdicts):
     md = derivations.errata_markdown(verdicts)
-    lines = md.splitlines()
-    assert lines[0] == "```{list-table}" and lines[-1] == "```"
-    header = [ln[4:] for ln in lines if ln.startswith(("* - ", "  - "))][:5]
-    assert header == ["equation", "kind", "printed", "corrected", "consequence"]
-    n_rows = sum(v.status in ("erratum", "convention") for v in verdicts)
-    assert sum(ln.startswith("* - ") for ln in lines) == 1 + n_rows
-    assert all("\n" not in ln for ln in lines)
+    blocks = _blocks(md)
+    kinds = ("erratum", "transcription", "convention")
+    shown = [v for v in verdicts if v.status in kinds]
+    assert len(blocks) == len(shown) == md.count("```{container}")
+    rows = _book.errata_rows(verdicts)                                      # the page's order (tested below)
+    assert sorted(v.equation for v in rows) == sorted(v.equation for v in shown)
+    for b, v in zip(blocks, rows):
+        assert b.splitlines()[1].startswith(f"**{_book._text(v.equation, table=False)}**"), v.equation
+        assert b.splitlines()[0] == f"```{{container}} uavtraj-erratum {v.status}"
+        assert b.count("$$") == 4, v.equation                               # printed and corrected, displayed
+        assert ("*Why a transcription:*" in b) == (v.status == "transcription"), v.equation
+        assert "*Consequence:*" in b and f"*{v.status}*" in b
+    for kind in kinds:                                                      # the page's three sections
+        part = _blocks(derivations.errata_markdown(verdicts, kind))
+        assert len(part) == sum(v.status == kind for v in verdicts) > 0
+        assert all(f"uavtraj-erratum {kind}" in b.splitlines()[0] for b in part)
+    assert derivations.errata_markdown([v for v in verdicts if v.status == "confirmed"]) == "*None recorded.*"
+
+
+def test_errata_blocks_are_ordered_by_chapter(verdicts):
+    chapters = [_book.chapter_of(v) or 99 for v in _book.errata_rows(verdicts, ["erratum"])]
+    assert chapters == sorted(chapters) and chapters[0] == 3 and 6 in chapters
+
+
+def test_errata_counts():
+    def v(status):
+        return Verdict("1.1", status, "x" * 50, "a", "b")
+
+    vs = [v("erratum"), v("transcription"), v("transcription"), v("confirmed")]
+    assert derivations.errata_counts(vs) == ("1 erratum of the thesis, 2 transcription artefacts of the text we work "
+                                             "from and 0 unstated conventions, among 4 checked equations.")
+
+
+def test_summary_counts_every_status(verdicts):
+    md = derivations.summary_markdown(verdicts)
+    n = sum(v.status == "transcription" for v in verdicts)
+    assert f"{n} transcription" in md and f"{len(verdicts)} checked equations" in md
+
+
+def test_display_lines_cuts_at_top_level_separators_only():
+    tex = r"a_{1} + b_{1} = c_{1},\quad \left( d,\quad e \right) = f_{2},\ \text{g, h}:\ k = l"
+    assert _book.display_lines(tex, width=10) == [r"a_{1} + b_{1} = c_{1},", r"\left( d,\quad e \right) = f_{2},",
+                                                 r"\text{g, h}:", r"k = l"]
+    assert _book.display_lines(tex, width=200) == [tex]                    # short enough: one line
+    assert _book.display_lines(r"x \iff y", width=1) == ["x", r"\iff y"]
+    assert _book.display_lines(r"\{p,\ q\},\ r", width=1) == [r"\{p,\ q\},", "r"]   # set braces are not cut
+    assert _book.display_lines(r"\frac{a,\ b}{c}", width=1) == [r"\frac{a,\ b}{c}"]  # nor a brace group
+    assert _book.display_lines("") == []
+    # pieces are joined again while they fit
+    assert _book.display_lines(r"a,\ b,\ c,\ dddddddddd", width=10) == [r"a,\quad b,\quad c,", "dddddddddd"]
+
+
+def test_visible_length():
+    assert _book.visible_length(r"x_{1}^{2}") == 3
+    assert _book.visible_length(r"\left( a \right)") == 5                   # "( a )": the spaces count
+    assert _book.visible_length(r"\frac{abc}{d} + e") == len("{abc} + e") - 2
+    assert _book.visible_length(r"\text{abc}\,\alpha") == 4
 
 
 def test_every_chapter_section_renders(verdicts):

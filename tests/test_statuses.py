@@ -27,8 +27,9 @@ CHEAP = ("fig-3.3", "table-3.4", "fig-5.1", "fig-5.2", "fig-5.3", "fig-5.7", "fi
          "eq-6.3.1", "fig-6.4", "fig-6.5", "fig-6.6", "fig-6.7", "fig-6.9", "lclr-demo")
 
 
-def test_statuses_are_the_five_kinds():
-    assert reproduce.STATUSES == ("reproduced", "improved", "erratum", "approximate", "differs")
+def test_statuses_are_the_eight_kinds():
+    assert reproduce.STATUSES == ("reproduced", "improved", "erratum", "approximate", "differs", "illustrative", "new",
+                                  "input")
 
 
 @pytest.mark.parametrize("status,cause,notes", [
@@ -38,6 +39,10 @@ def test_statuses_are_the_five_kinds():
     ("erratum", "a computed certificate shows it", ["n"]),
     ("approximate", "inputs not printed: within 5 %", ["n"]),
     ("differs", "order 4 is 32 % shorter, not explained yet", ["n"]),
+    ("illustrative", "the thesis prints a picture only; ours is drawn on other inputs", ["n"]),
+    ("illustrative", "a diagram of the method", ["n"]),
+    ("new", "the thesis proposes it and prints no result: we built it and measured it", ["n"]),
+    ("input", "data the thesis gives, used by ex-4.11", ["n"]),
 ])
 def test_valid_pairs(status, cause, notes):
     _result.check_status(status, cause, notes)
@@ -57,6 +62,11 @@ def test_valid_pairs(status, cause, notes):
     ("erratum", "the thesis is wrong", ["n"], "verdict"),
     ("differs", "not known yet", [], "note"),
     ("approximate", 3, ["n"], "string"),
+    ("illustrative", "", ["n"], "needs a one-line cause"),
+    ("illustrative", "drawn on random threats", ["n"], "picture"),
+    ("new", "built here", ["n"], "prints no"),
+    ("new", "the thesis prints no result", [], "note"),
+    ("input", "Table 4.1", ["n"], "used"),
 ])
 def test_invalid_pairs(status, cause, notes, match):
     with pytest.raises(ValueError, match=match):
@@ -87,7 +97,7 @@ def test_set_status_checks_and_a_late_change_is_caught(monkeypatch):
 
 def test_cache_round_trips_the_cause_and_an_entry_without_one_is_a_miss():
     r1 = reproduce.run("fig-6.9", "quick", force=True)
-    assert r1.status == "approximate" and r1.cause
+    assert r1.status == "illustrative" and r1.cause
     r2 = reproduce.run("fig-6.9", "quick")
     assert r2.cause == r1.cause and r2.to_json() == r1.to_json()
     js, _ = _cache._cache_paths("fig-6.9", "quick")
@@ -171,9 +181,9 @@ def test_a_failed_pmp_check_falls_back_to_differs(monkeypatch):
 def test_cli_prints_the_cause(cheap, capsys):
     assert main(["reproduce", "fig-6.9", "--profile", "quick"]) == 0
     out = capsys.readouterr().out.splitlines()
-    assert out[1] == "status: approximate" and out[2] == f"cause: {cheap['fig-6.9'].cause}"
+    assert out[1] == "status: illustrative" and out[2] == f"cause: {cheap['fig-6.9'].cause}"
     assert main(["reproduce", "fig-6.9", "--profile", "quick", "--json"]) == 0
     js = json.loads(capsys.readouterr().out)
     assert list(js) == KEYS and js["cause"] == cheap["fig-6.9"].cause
-    assert main(["reproduce", "fig-5.1", "--profile", "quick"]) == 0
+    assert main(["reproduce", "eq-6.3.1", "--profile", "quick"]) == 0   # reproduced: no cause line
     assert not any(line.startswith("cause:") for line in capsys.readouterr().out.splitlines())

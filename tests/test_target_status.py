@@ -14,25 +14,24 @@ from uavtraj import reproduce
 
 #: Status of every target in the quick profile (``uavtraj reproduce ID --profile quick --json``).
 QUICK_STATUS = {
-    "table-3.2": "improved", "fig-3.3": "reproduced", "table-3.3": "improved", "fig-3.4": "reproduced",
-    "table-3.4": "improved", "fig-3.5": "reproduced", "fig-3.10": "improved", "fig-3.11": "reproduced",
-    "fig-3.12": "improved", "fig-3.13": "improved", "fig-3.14": "improved", "fig-3.15": "reproduced",
-    "fig-3.16": "improved", "fig-3.17": "reproduced", "fig-3.18": "improved", "fig-3.19": "reproduced",
-    "fig-3.20": "improved", "fig-3.21": "reproduced", "ex-4.9": "approximate", "ex-4.11": "erratum",
-    "ex-4.12": "approximate", "fig-5.1": "reproduced", "fig-5.2": "reproduced", "table-5.2": "differs",
-    "fig-5.3": "reproduced", "fig-5.6": "approximate", "fig-5.7": "approximate", "fig-5.8": "approximate",
+    "table-3.2": "improved", "fig-3.3": "illustrative", "table-3.3": "improved", "fig-3.4": "illustrative",
+    "table-3.4": "improved", "fig-3.5": "illustrative", "fig-3.10": "improved", "fig-3.11": "illustrative",
+    "fig-3.12": "improved", "fig-3.13": "improved", "fig-3.14": "improved", "fig-3.15": "illustrative",
+    "fig-3.16": "improved", "fig-3.17": "illustrative", "fig-3.18": "improved", "fig-3.19": "illustrative",
+    "fig-3.20": "improved", "fig-3.21": "illustrative", "ex-4.9": "approximate", "ex-4.11": "erratum",
+    "ex-4.12": "approximate", "fig-5.1": "illustrative", "fig-5.2": "illustrative", "table-5.2": "differs",
+    "fig-5.3": "illustrative", "fig-5.6": "approximate", "fig-5.7": "approximate", "fig-5.8": "approximate",
     "fig-5.9": "differs", "fig-5.10": "differs", "fig-5.11": "differs", "fig-5.12": "differs",
-    "fig-5.13": "approximate", "fig-5.14": "differs", "fig-5.15": "approximate", "fig-5.20": "approximate",
-    "fig-5.21": "approximate", "fig-5.22": "approximate", "fig-5.23": "approximate", "fig-5.24": "approximate",
-    "fig-5.25": "approximate", "fig-5.26": "approximate", "fig-5.27": "approximate", "fig-5.28": "approximate",
-    "fig-5.29": "approximate", "fig-5.30": "approximate", "fig-6.1": "reproduced", "table-6.1": "approximate",
-    "fig-6.2": "reproduced", "table-6.2": "approximate", "fig-6.3": "reproduced", "eq-6.3.1": "reproduced",
-    "fig-6.4": "reproduced", "fig-6.5": "reproduced", "fig-6.6": "reproduced", "fig-6.7": "reproduced",
-    "fig-6.9": "approximate", "fig-6.11": "approximate", "fig-6.12": "approximate", "fig-6.13": "approximate",
-    "fig-6.14": "approximate", "fig-6.15": "approximate", "fig-6.16": "approximate", "fig-6.17": "approximate",
-    "fig-6.18": "approximate", "fig-6.19": "differs", "fig-6.20": "approximate", "fig-6.21": "approximate",
-    "fig-6.22": "approximate", "ch7-mission": "reproduced", "ch7-robustness": "reproduced",
-    "lclr-demo": "reproduced",
+    "fig-5.13": "approximate", "fig-5.14": "differs", "fig-5.15": "illustrative", "fig-5.20": "approximate",
+    "fig-5.21": "illustrative", "fig-5.22": "illustrative", "fig-5.23": "illustrative", "fig-5.24": "illustrative",
+    "fig-5.25": "illustrative", "fig-5.26": "illustrative", "fig-5.27": "illustrative", "fig-5.28": "illustrative",
+    "fig-5.29": "illustrative", "fig-5.30": "illustrative", "fig-6.1": "illustrative", "table-6.1": "differs",
+    "fig-6.2": "illustrative", "table-6.2": "differs", "fig-6.3": "illustrative", "eq-6.3.1": "reproduced",
+    "fig-6.4": "illustrative", "fig-6.5": "illustrative", "fig-6.6": "illustrative", "fig-6.7": "illustrative",
+    "fig-6.9": "illustrative", "fig-6.11": "illustrative", "fig-6.12": "illustrative", "fig-6.13": "illustrative",
+    "fig-6.14": "illustrative", "fig-6.15": "illustrative", "fig-6.16": "illustrative", "fig-6.17": "illustrative",
+    "fig-6.18": "illustrative", "fig-6.19": "differs", "fig-6.20": "approximate", "fig-6.21": "illustrative",
+    "fig-6.22": "approximate", "ch7-mission": "new", "ch7-robustness": "new", "lclr-demo": "new",
 }
 
 
@@ -47,3 +46,13 @@ def test_target_status_is_the_pinned_one(target):
     res = reproduce.run(target, "quick")
     assert res.status == QUICK_STATUS[target], (res.status, res.cause)
     assert (res.status == "reproduced") == (res.cause == "")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("target", sorted(t for t in QUICK_STATUS
+                                          if t in reproduce.FACTS or t in reproduce.TARGET_FACTS))
+def test_a_target_with_facts_has_the_status_of_its_rule(target):
+    """A target named after a thesis item (or declared in TARGET_FACTS) sets its status by the rule."""
+    res = reproduce.run(target, "quick")
+    v = reproduce.facts_of(target).verdict(res)
+    assert res.status == v.status, (res.status, res.cause, v)

@@ -5,22 +5,75 @@
 data the thesis gives; the library ships or uses them).  ``shown_by`` names the
 registry target that shows the item when it is not registered under its own id
 (e.g. figures 4.1-4.7 belong to Example 1, target ``ex-4.9``).
+
+Each item gets its own status, by the rule (:func:`uavtraj.reproduce._rules.decide`) on its
+own facts (:attr:`Item.facts`: :data:`uavtraj.reproduce._facts.FACTS` for a results item)
+and the rows of the target that shows it: :func:`item_verdict`.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["Item", "CATALOGUE", "catalogue"]
+from ._facts import FACTS
+from ._result import Result
+from ._rules import Facts, Verdict
+
+__all__ = ["Item", "CATALOGUE", "catalogue", "item_verdict"]
 
 
 @dataclass(frozen=True)
 class Item:
+    """One numbered table or figure of the thesis.
+
+    Attributes
+    ----------
+    id : str
+        ``"fig-4.14"``, ``"table-6.2"``.
+    caption : str
+    kind : str
+        ``results``, ``illustrative`` (a diagram) or ``input``.
+    shown_by : tuple of str
+        The targets that show it when it is not registered under its own id.
+    used_by : str
+        For an input item: where the library uses it.
+    """
+
     id: str
     caption: str
     kind: str  # results | illustrative | input
     shown_by: tuple[str, ...] = ()
     used_by: str = ""  # for input items: where the library uses it
+
+    @property
+    def chapter(self) -> int:
+        """Thesis chapter of the item."""
+        return int(self.id.split("-", 1)[1].split(".")[0])
+
+    @property
+    def facts(self) -> Facts:
+        """What its status rests on: the declared facts of a results item, else those of its kind."""
+        if self.kind == "results":
+            return FACTS[self.id]
+        if self.kind == "input":
+            return Facts("input", on=self.used_by)
+        return Facts("diagram")
+
+
+def item_verdict(item: Item, result: Result | None) -> Verdict:
+    """The item's own status and cause, by the rule, from ``result`` (the target that shows it; None: none).
+
+    Parameters
+    ----------
+    item : Item
+    result : Result or None
+        The result of the target that shows the item (:attr:`Item.shown_by` or its own id).
+
+    Returns
+    -------
+    Verdict
+    """
+    return item.facts.verdict(result)
 
 
 def _figs(chapter: int, rng: range, kind: str, captions: dict[int, str], shown_by: tuple[str, ...] = ()) -> list[Item]:

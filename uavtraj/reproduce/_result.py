@@ -1,6 +1,7 @@
 """What a target returns: :class:`Result`, its statuses and the rule that pairs a status with its cause.
 
-See :mod:`uavtraj.reproduce._registry` for the JSON contract and the meaning of each status.
+See :mod:`uavtraj.reproduce._registry` for the JSON contract and :mod:`uavtraj.reproduce._rules` for
+the rule that earns each status (:data:`~uavtraj.reproduce._rules.STATUS_RULES`).
 :func:`is_timing` names the row columns that hold computation times, the only values of a
 row that may differ from machine to machine.
 """
@@ -12,10 +13,16 @@ from typing import Any, Iterable
 
 from .._atomic import jsonable
 
-__all__ = ["Result", "STATUSES", "CAUSE_MAX", "TIMING_COLUMNS", "check_status", "is_timing"]
+__all__ = ["Result", "STATUSES", "CAUSE_MAX", "CAUSE_NAMES", "TIMING_COLUMNS", "check_status", "is_timing"]
 
-#: What kind of result a target is, best first (see the module docstring).
-STATUSES = ("reproduced", "improved", "erratum", "approximate", "differs")
+#: What kind of result a target is: first the results compared with printed ones, best first, then
+#: the kinds that have nothing printed to compare with (the rule of each: ``_rules.STATUS_RULES``).
+STATUSES = ("reproduced", "improved", "erratum", "approximate", "differs", "illustrative", "new", "input")
+#: What the cause of a status must name (any one of the words, in lower case): an erratum what
+#: shows the thesis wrong, an illustrative result why it is a picture, a new one that nothing is
+#: printed, an input where it is used.
+CAUSE_NAMES = {"erratum": ("verdict", "certificate"), "illustrative": ("picture", "diagram"),
+               "new": ("prints no",), "input": ("used",)}
 #: Longest cause accepted [characters]: one line on the status page.
 CAUSE_MAX = 320
 #: Columns that hold computation times [s] (or ratios of them): the only values of a row that may
@@ -47,10 +54,24 @@ def is_timing(column: str) -> bool:
 def check_status(status: str, cause: str, notes: Iterable[str] = ()) -> None:
     """Raise ``ValueError`` unless ``status`` and ``cause`` form a valid pair.
 
-    ``status`` must be one of :data:`STATUSES`; ``reproduced`` has no cause (an empty
-    string); every other status has a non-empty one-line cause of at most
-    :data:`CAUSE_MAX` characters and at least one note.  The cause of ``erratum`` names
-    what shows the thesis wrong: a derivation ``verdict`` or a computed ``certificate``.
+    Parameters
+    ----------
+    status : str
+        One of :data:`STATUSES`.
+    cause : str
+        Empty for ``reproduced``; for every other status a non-empty one-line cause of at
+        most :data:`CAUSE_MAX` characters that names what :data:`CAUSE_NAMES` asks of its
+        status: ``erratum`` what shows the thesis wrong (a derivation ``verdict`` or a
+        computed ``certificate``), ``illustrative`` why it is a ``picture`` or a
+        ``diagram``, ``new`` that the thesis ``prints no`` result, ``input`` where it is
+        ``used``.
+    notes : iterable of str
+        At least one note for every status but ``reproduced``.
+
+    Raises
+    ------
+    ValueError
+        Naming what is wrong with the pair.
     """
     if status not in STATUSES:
         raise ValueError(f"status must be one of {STATUSES}, got {status!r}")
@@ -67,9 +88,12 @@ def check_status(status: str, cause: str, notes: Iterable[str] = ()) -> None:
     if len(cause) > CAUSE_MAX:
         raise ValueError(f"the cause must be at most {CAUSE_MAX} characters (one line on the status page), "
                          f"got {len(cause)}: {cause[:60]!r}...")
-    if status == "erratum" and not any(w in cause.lower() for w in ("verdict", "certificate")):
-        raise ValueError(f"an 'erratum' cause names the derivation verdict or the certificate that shows it, "
-                         f"got {cause!r}")
+    names = CAUSE_NAMES.get(status, ())
+    if names and not any(w in cause.lower() for w in names):
+        what = {"erratum": "the derivation verdict or the certificate that shows it",
+                "illustrative": "why it is a picture (or a diagram) only",
+                "new": "that the thesis prints no result", "input": "where it is used"}[status]
+        raise ValueError(f"an {status!r} cause names {what} (one of {', '.join(map(repr, names))}), got {cause!r}")
     if not list(notes):
         raise ValueError(f"status {status!r} needs a note saying why")
 

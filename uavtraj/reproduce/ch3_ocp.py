@@ -12,7 +12,10 @@ Status of the tables and of the figures drawn from them: ``improved`` when the c
 and straight-line columns are reproduced (the same problem) and :func:`_certify` holds -
 every row's path passes between the radars and its exact cost is below the printed one
 beyond rounding, and the PMP boundary-value problem, a second method, agrees with it -
-else ``differs``.
+else ``differs``.  The figures the thesis prints as pictures only (one radar, figs. 3.3-3.5;
+the unequal powers, whose power ratio it does not print) are ``illustrative`` by the rule
+(:mod:`uavtraj.reproduce._rules`, facts in :data:`uavtraj.reproduce._facts.FACTS`), unless a
+check of our own fails; every figure sets its status through that rule.
 """
 
 from __future__ import annotations
@@ -31,8 +34,10 @@ from ..ocp.two_radar import (class_guesses, detour_sweep, has_minimiser, indirec
                              multistart, passing_class, solve_between)
 from ..plotting import ch3 as plots
 from ._compare import decimals_of, same_to_printed
+from ._facts import rule_status
 from ._registry import register, run
 from ._result import Result
+from ._rules import Evidence
 
 COLS = ("J_grad", "J_dis", "l_star", "J_comp", "l_comp", "J_line", "l_line")
 
@@ -605,10 +610,11 @@ def _unequal(target: str, title: str, scenario: int, profile: str) -> Result:
     if no_min:
         notes.append(f"No minimiser between the radars for {param} = {no_min} (length bound active or length "
                      "growing with the mesh): J_opt is the cost at the length where the solver stopped.")
-    return Result(target, title, out, notes=notes, status="reproduced", data=data)
+    res = Result(target, title, out, notes=notes, data=data)
+    return res.set_status(*rule_status(target, res))
 
 
-def _costs_note_3_13(res: Result, profile: str) -> Result:
+def _costs_note_3_13(res: Result, profile: str) -> Evidence:
     """Check the thesis' reading of fig. 3.13 (3.8.3): the straight line beats the optimum for P <= 6.7.
 
     The straight line passes between the radars, so it is itself a candidate of the problem: where
@@ -624,7 +630,8 @@ def _costs_note_3_13(res: Result, profile: str) -> Result:
         f"radars, so it is itself a candidate); rows with P <= 6.7 where the line beats our optimum: "
         f"{line_beats_opt or 'none'}; where it beats the comparison path: {line_beats_comp or 'none'}.")
     if line_beats_opt or not low:
-        return res
+        return Evidence("agrees", f"the straight line beats our optimum for P = {line_beats_opt}, as the thesis "
+                                  "reads fig. 3.13") if line_beats_opt else Evidence("outside", "no row with P <= 6.7")
     # the thesis' optimum costs more than the line on these rows: the line's cost, printed to the precision
     # of the tables (4 decimals), is the bound our certified cost must beat
     extra = []
@@ -641,13 +648,11 @@ def _costs_note_3_13(res: Result, profile: str) -> Result:
                      f"method, not a property of the problem: on P <= 6.7 our path costs {_pct_range(below)} less "
                      f"than the line; {_pmp_summary(cert, len(low))}.")
     if cert["holds"]:
-        res.set_status("improved", "the thesis reads fig. 3.13 as the straight line beating its optimum for P <= 6.7; "
-                                   f"our path between the radars costs {_pct_range(below)} less than the line there "
-                                   f"(exact cost); {_pmp_summary(cert, len(low))}")
-    else:
-        res.set_status("differs", "our optimum is below the straight line for P <= 6.7, against the thesis' reading, "
-                                  "but the certificate of that path does not hold")
-    return res
+        return Evidence("better", cause=f"the thesis reads fig. 3.13 as the line beating its optimum for P <= 6.7; our "
+                                        f"path costs {_pct_range(below)} less than the line there (exact cost); "
+                                        f"{_pmp_summary(cert, len(low))}")
+    return Evidence("outside", cause="our optimum is below the straight line for P <= 6.7, against the thesis' "
+                                     "reading, but the certificate of that path does not hold")
 
 
 def _costs_note_3_20(res: Result, profile: str) -> Result:
@@ -688,11 +693,10 @@ def _figure_target(fid: str, title: str, source: str, what: str) -> None:
             base = run(source, profile)
             res = Result(fid, title, base.rows, notes=list(base.notes), status=base.status, cause=base.cause,
                          data=dict(base.data))
-        if fid == "fig-3.13":
-            res = _costs_note_3_13(res, profile)
+        evidence = _costs_note_3_13(res, profile) if fid == "fig-3.13" else None
         if fid == "fig-3.20":
             res = _costs_note_3_20(res, profile)
-        return res
+        return res.set_status(*rule_status(fid, res, evidence))
 
     target.__qualname__ = target.__name__ = "fig_" + fid[4:].replace(".", "_")
     # a figure and the target it is drawn from share one process of the prefetch (computed once)
@@ -744,12 +748,10 @@ def _single(target: str, title: str, r0: float, rf: float, theta_f: float, profi
              "closed form by the conformal map w = z^-3 (the extremals are straight lines in the w-plane, "
              "J = |w_B - w_A| / 3), and indirect shooting on the initial heading with the heading law (3.5.59) "
              "integrated by CVODES agree to the errors shown (issue target 1e-6)."] + extra
-    status, cause = "reproduced", ""
     if not (r_err < 1e-6 and row["cost_error"] < 1e-6):
         notes.append("Shooting and closed form disagree beyond 1e-6.")
-        status, cause = "differs", (f"indirect shooting and the closed form disagree beyond 1e-6 (radius "
-                                    f"{r_err:.1e}, cost {row['cost_error']:.1e} relative)")
-    return Result(target, title, [row], notes=notes, status=status, cause=cause, data=data)
+    res = Result(target, title, [row], notes=notes, data=data)
+    return res.set_status(*rule_status(target, res))   # a picture, unless radius_error or cost_error fails
 
 
 @register("fig-3.3", "Optimal trajectory past one radar (fig. 3.3)", page="ocp", figures=_figures("fig_3_3"),

@@ -21,10 +21,12 @@ The thesis does not print every input of these runs.  Our choices, used througho
 
 Statuses are computed from the runs: Table 5.2 and figs. 5.9-5.13 are ``approximate``
 when the totals are within :data:`DISTANCE_TOL` and :data:`RISK_TOL_PP` of the printed
-ones (inputs unprinted) and ``differs`` otherwise; the curves and pictures without
-printed numbers are ``approximate`` while the thesis' claims about them hold (fig. 5.14:
-the altitude of the legs, :func:`_level_claim`; fig. 5.20: the ordering of the
-strategies), ``differs`` when a claim fails.
+ones (inputs unprinted) and ``differs`` otherwise; the curves without printed numbers are
+``approximate`` while the thesis' claims about them hold (figs. 5.6-5.8; fig. 5.14: the
+altitude of the legs, :func:`_level_claim`; fig. 5.20: the ordering of the strategies),
+``differs`` when a claim fails; the pictures of which the thesis claims nothing we check
+(fig. 5.15, the snapshots of figs. 5.21-5.30) are ``illustrative`` by the rule
+(:mod:`uavtraj.reproduce._rules`).
 """
 
 from __future__ import annotations
@@ -56,6 +58,7 @@ from ..probabilistic.scenarios import (
 )
 from ..risk import DEFAULT_MODEL, RiskModel, destruction_probability, overall_risk
 from ..scenario import Scenario
+from ._facts import rule_status
 from ._registry import register
 from ._result import Result
 
@@ -582,12 +585,8 @@ def _three_d_result(target: str, title: str, height_cost: bool, profile: str) ->
     cruise = float(sc.vehicles[0].start[2])
     alt = _leg_altitudes(r)
     med = ", ".join(f"{m:.0f}" for m, _ in alt)
-    if height_cost:
-        status, cause = "approximate", (
-            f"the height cost and the 3D search inputs are not printed: with ours the path keeps a median altitude "
-            f"of {med} km on the four legs and {r.distance:.0f} km length (2D: {flat.distance:.0f} km); the thesis "
-            "shows the picture only")
-    else:
+    status, cause = "", ""   # fig. 5.15: a picture, by the rule (below)
+    if not height_cost:
         others = {(a, g): _three_d(False, a, g) for a, g in VARIANTS_3D[profile]}
         notes.append("Other choices of the unprinted inputs (median altitude of legs 1-4 [km]; whether the thesis' "
                      "reading holds): " + "; ".join(
@@ -607,6 +606,11 @@ def _three_d_result(target: str, title: str, height_cost: bool, profile: str) ->
                 "(investigation on the page)")
     data = {"path": r.waypoints, "leg": r.leg, "targets": np.array(TABLE_5_2_TARGETS), "start": np.array(TABLE_5_2_START),
             "threats": np.array([(*th.position[:2], th.range) for th in sc.threats]), "path_2d": flat.waypoints}
+    if height_cost:
+        notes.append(f"With these inputs the path keeps a median altitude of {med} km on the four legs and "
+                     f"{r.distance:.0f} km length (2D: {flat.distance:.0f} km).")
+        res = Result(target, title, rows, notes=notes, data=data)
+        return res.set_status(*rule_status(target, res))
     return Result(target, title, rows, notes=notes, status=status, cause=cause, data=data)
 
 
@@ -733,10 +737,8 @@ def _snapshot(minute: int, profile: str) -> Result:
     notes = ["Positions, speed [m/s] and exposure (overall risk, eq. 5.2.7, on the true map) of each strategy at "
              f"{minute} min; the thesis prints only the picture. Inputs as for fig-5.20 (chosen, see there)."]
     n = SNAPSHOT_MINUTES_5_7.index(minute) + 21
-    return Result(f"fig-5.{n}", f"PA, HCCM and HCIM trajectories at {minute} min", rows, notes=notes,
-                  status="approximate", data=data,
-                  cause=(f"the thesis prints the picture only: our positions at {minute} min, with the inputs chosen "
-                         "for fig-5.20 (start, targets, SAMs, speeds not printed)"))
+    res = Result(f"fig-5.{n}", f"PA, HCCM and HCIM trajectories at {minute} min", rows, notes=notes, data=data)
+    return res.set_status(*rule_status(res.target, res))
 
 
 def _register_snapshots() -> None:

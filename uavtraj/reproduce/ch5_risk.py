@@ -2,7 +2,8 @@
 
 The thesis prints these figures with their parameters but no numbers; the rows give
 characteristic values that follow from eqs. 5.2.3, 5.2.2 and 5.2.5 in closed form, and
-the figures redraw the curves.
+the figures redraw the curves.  A picture without numbers is ``illustrative`` by the rule
+(:mod:`uavtraj.reproduce._rules`; the facts: :data:`uavtraj.reproduce._facts.FACTS`).
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import numpy as np
 from ..plotting import ch5 as plots
 from ..risk import RiskModel, crash_probability, hit_probability, soft_step
 from ..scenario import Threat
+from ._facts import rule_status
 from ._registry import register
 from ._result import Result
 
@@ -64,10 +66,11 @@ def fig_5_1(profile: str) -> Result:
         rows.append({"s": s, "x0": 5.0, "softStep_x0": float(soft_step(5.0, 5.0, s)),
                      "x_10": 5.0 - 4.0 * s / 3.0, "x_90": 5.0 + 4.0 * s / 3.0,
                      "slope_x0": float(1.0 / (2.0 * s))})
-    return Result("fig-5.1", "softStep(x, 5, s) for s = 0.5, 1, 2 (eq. 5.2.3)", rows,
+    res = Result("fig-5.1", "softStep(x, 5, s) for s = 0.5, 1, 2 (eq. 5.2.3)", rows,
                   notes=["The thesis prints the figure only; the 10 %/90 % points x0 -/+ 4s/3 and the slope 1/(2s) "
                          "at x0 follow from eq. 5.2.3 and are checked against the code."],
                   data={"x": x, "y": np.array(curves), "s": np.array([0.5, 1.0, 2.0])})
+    return res.set_status(*rule_status("fig-5.1", res))
 
 
 @register("fig-5.2", "Hit probability of a long-range SAM, R = 65 km (eq. 5.2.2)", page="risk",
@@ -88,11 +91,12 @@ def fig_5_2(profile: str) -> Result:
     rows = [{"R": 65.0, "sk1": 12.0, "sk2": 2.4, "sk3": 0.1, "p_max": float(P.max()),
              "p_max_ground_range": float(G.flat[P.argmax()]), "p_max_height": float(H.flat[P.argmax()]),
              "half_max_outer_ground_range_h10": outer}]
-    return Result("fig-5.2", "Hit probability of a long-range SAM, R = 65 km (eq. 5.2.2)", rows,
+    res = Result("fig-5.2", "Hit probability of a long-range SAM, R = 65 km (eq. 5.2.2)", rows,
                   notes=["Drawn in the vertical plane through the radar (ground range vs height), with the printed "
                          "softness sk1 = 12, sk2 = 2.4, sk3 = 0.1 and the lower coverage angle gamma = 0 "
                          "(gamma is not printed). The thesis prints no numbers for the contours."],
                   data={"ground": ground, "height": h, "P": P})
+    return res.set_status(*rule_status("fig-5.2", res))
 
 
 @register("fig-5.3", "Crash probability, h_tree = 20 and s = 1, 2, 3 (eq. 5.2.5)", page="risk",
@@ -104,8 +108,9 @@ def fig_5_3(profile: str) -> Result:
         curves.append(crash_probability(hgrid, 20.0, s))
         rows.append({"s": s, "h_tree": 20.0, "p_cr_h_tree": float(crash_probability(20.0, 20.0, s)),
                      "h_p10": 20.0 + 4.0 * s / 3.0, "p_cr_0": float(crash_probability(0.0, 20.0, s))})
-    return Result("fig-5.3", "Crash probability, h_tree = 20 and s = 1, 2, 3 (eq. 5.2.5)", rows,
+    res = Result("fig-5.3", "Crash probability, h_tree = 20 and s = 1, 2, 3 (eq. 5.2.5)", rows,
                   notes=["The thesis prints the figure only. Heights in the figure's own unit (h_tree = 20, "
                          "metres in practice; the library's RiskModel uses km: h_cr = 0.02). The crash risk falls "
                          "to 10 % at h_tree + 4s/3 and is 1/2 at h_tree."],
                   data={"h": hgrid, "p": np.array(curves), "s": np.array([1.0, 2.0, 3.0])})
+    return res.set_status(*rule_status("fig-5.3", res))

@@ -4,7 +4,9 @@ The thesis prints no threat coordinates for figs. 6.1-6.9 (only their number and
 size of the area), so each figure is recomputed on seeded uniform random threats of the
 same number in the same area; the rows report what the figures show — counts of
 nodes, infinite and far-away edges, and the residuals that certify the complete
-diagram (cell areas, equidistance).
+diagram (cell areas, equidistance).  Drawn on other inputs than the thesis', the figures
+are ``illustrative`` by the rule (:mod:`uavtraj.reproduce._rules`) unless a residual fails;
+the LCLR demonstration, of which the thesis prints no example, is ``new``.
 """
 
 from __future__ import annotations
@@ -32,6 +34,7 @@ from ..graph import (
 from ..graph.costs import segment_threat_cost
 from ..plotting import ch6 as plots
 from ..scenario import Area, random_scenario
+from ._facts import rule_status
 from ._registry import register
 from ._result import Result
 
@@ -219,7 +222,8 @@ VORONOI_FIGURES = {
 
 def _diagram_target(tid: str, n: int, complete: bool, title: str):
     def target(profile: str) -> Result:
-        return (_bounded if complete else _unbounded)(n, tid, title)
+        res = (_bounded if complete else _unbounded)(n, tid, title)
+        return res.set_status(*rule_status(tid, res))
 
     target.__name__ = target.__qualname__ = "fig_" + tid[4:].replace(".", "_")
     target.__doc__ = f"Thesis {tid}: {title}."
@@ -254,11 +258,12 @@ def fig_6_2(profile: str) -> Result:
     rows = [{"threats": 30, "triangles": int(len(T)), "triangles_euler_2n_minus_2_minus_h": 2 * 30 - 2 - h,
              "hull_sites": h, "sites_inside_a_circumcircle": violations,
              "voronoi_nodes": int(len(U["vertices"]))}]
-    return Result("fig-6.2", "Delaunay triangulation for 30 threats", rows,
-                  notes=[_RANDOM_NOTE.format(n=30, seed=seed, a=area.xmax),
-                         "The Voronoi nodes are the circumcentres of the Delaunay triangles (6.2.1): as many nodes "
-                         "as triangles, and no site inside any circumcircle."],
-                  data={"sites": P, "delaunay": T, "area": np.array([area.xmin, area.xmax, area.ymin, area.ymax])})
+    res = Result("fig-6.2", "Delaunay triangulation for 30 threats", rows,
+                 notes=[_RANDOM_NOTE.format(n=30, seed=seed, a=area.xmax),
+                        "The Voronoi nodes are the circumcentres of the Delaunay triangles (6.2.1): as many nodes "
+                        "as triangles, and no site inside any circumcircle."],
+                 data={"sites": P, "delaunay": T, "area": np.array([area.xmin, area.xmax, area.ymin, area.ymax])})
+    return res.set_status(*rule_status("fig-6.2", res))
 
 
 @register("eq-6.3.1", "Threat cost of an edge: the three-point rule (eq. 6.3.1) against the exact integral",
@@ -357,13 +362,12 @@ def fig_6_9(profile: str) -> Result:
              f"{len(G)} nodes with a cost-to-go above the optimum (erratum: see uavtraj.graph.search).",
              "With the 1/d^4 exposure and radars on the ground, flying higher always lowers the exposure, so the "
              "3D path climbs to the top layer and the cost is length-limited (PathGen3D is not printed)."]
-    return Result("fig-6.9", "A selected Voronoi path and the tuned path after local optimisation", rows,
-                  status="approximate", notes=notes,
-                  cause=("the thesis prints the picture only, and neither its scenario, its cost normalisation, "
-                         "LocMinPer2 nor PathGen3D: the same construction on scenario 23 of our 6.6.1 generator"),
-                  data={"graph_waypoints": raw, "tuned": plan.waypoints, "path3d": p3.waypoints,
-                        "sites": ta.positions[:, :2], "ranges": ta.ranges, **_bounded_data(G),
-                        "printed_dp_wrong": int(wrong.sum()), "dp_vs_dijkstra": float(np.max(np.abs(dj - dp)))})
+    res = Result("fig-6.9", "A selected Voronoi path and the tuned path after local optimisation", rows,
+                 notes=notes,
+                 data={"graph_waypoints": raw, "tuned": plan.waypoints, "path3d": p3.waypoints,
+                       "sites": ta.positions[:, :2], "ranges": ta.ranges, **_bounded_data(G),
+                       "printed_dp_wrong": int(wrong.sum()), "dp_vs_dijkstra": float(np.max(np.abs(dj - dp)))})
+    return res.set_status(*rule_status("fig-6.9", res))
 
 
 @register("lclr-demo", "Length-constrained least-risk paths with fictitious threats (6.5.2)", page="graph",
@@ -399,8 +403,9 @@ def lclr_demo(profile: str) -> Result:
              "incumbent bound; every constrained solution lies on it (column front_risk_at_bound), which "
              "cross-checks the two.",
              "The thesis prints no LCLR example; this target demonstrates 6.5.2 and its exactness."]
-    return Result("lclr-demo", "Length-constrained least-risk paths with fictitious threats (6.5.2)", rows,
-                  notes=notes,
-                  data={"front_length": Lf, "front_risk": Rf, "bounds": bounds, "picks": np.array(picks),
-                        "sites": ta.positions[:, :2], "ranges": ta.ranges, "fictitious": sites[len(ta):],
-                        "area": np.array([sc.area.xmin, sc.area.xmax, sc.area.ymin, sc.area.ymax]), **paths})
+    res = Result("lclr-demo", "Length-constrained least-risk paths with fictitious threats (6.5.2)", rows,
+                 notes=notes,
+                 data={"front_length": Lf, "front_risk": Rf, "bounds": bounds, "picks": np.array(picks),
+                       "sites": ta.positions[:, :2], "ranges": ta.ranges, "fictitious": sites[len(ta):],
+                       "area": np.array([sc.area.xmin, sc.area.xmax, sc.area.ymin, sc.area.ymax]), **paths})
+    return res.set_status(*rule_status("lclr-demo", res))

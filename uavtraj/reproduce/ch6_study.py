@@ -5,6 +5,13 @@ fidelity, 10 in the quick profile) feeds every target; its records are kept in t
 cache directory (``cache_dir()/study/PROFILE/records.jsonl``, with the inputs' hash and
 the package version) so a rebuilt book reuses them and a changed planner recomputes
 only its own records.
+
+Every target sets its status by the rule (:mod:`uavtraj.reproduce._rules`, facts in
+:data:`uavtraj.reproduce._facts.FACTS`): the study's scenarios are another draw of the 6.6.1
+generator, so the figures of one scenario are ``illustrative`` (another scenario) and so are
+the computation times (they measure the machine); Table 6.2's counts are compared by Fisher's
+exact test, Table 6.1's measured rankings by Kendall's tau (``KENDALL_MIN``), and the claims
+of figs. 6.19, 6.20 and 6.22 hold or fail.
 """
 
 from __future__ import annotations
@@ -19,8 +26,10 @@ import numpy as np
 from ..plotting import study as plots
 from ..scenario import random_scenario
 from ._cache import cache_dir
+from ._facts import rule_status
 from ._registry import register
 from ._result import Result, is_timing
+from ._rules import KENDALL_MIN, SUCCESS_LEVEL, Evidence, kendall_tau
 
 #: The methods of 6.6.3 and the extra runs the figures need.
 THESIS_METHODS = ("M1", "M2", "M3", "M4", "M5")
@@ -129,15 +138,13 @@ def _median(data: dict[str, Any], q: str, m: str) -> float:
 
 # -- table 6.2 --------------------------------------------------------------------------------
 TABLE_6_2 = {"M1": 100, "M2": 100, "M3": 100, "M4": 99, "M5": 98}
-#: Largest difference of a success count out of 100 accepted as the scatter between two draws of the
-#: scenarios (about two standard deviations of the difference of two binomial counts at 98 %).
-SUCCESS_TOL = 3
 
 
 @register("table-6.2", "Success rate of the five methods", page="study", group="study", heavy=True,
           figures={"table_6_2": _table_6_2})
 def table_6_2(profile: str) -> Result:
     data = _arrays(profile)
+    data["printed_success"] = dict(TABLE_6_2)   # out of 100: what the rule compares the counts with
     n = int(data["n"])
     rows = []
     for m in _present(data):
@@ -147,36 +154,21 @@ def table_6_2(profile: str) -> Result:
             row["success_thesis"] = TABLE_6_2[m] if n == 100 else None
         rows.append(row)
     notes = _missing_note(data)
-    missing = [m for m in THESIS_METHODS if m not in set(data["methods"].tolist())]
     if n != 100:
-        notes.append(f"Quick profile: {n} scenarios; the thesis counts successes out of 100.")
-    diffs = [r for r in rows if r.get("success_thesis") is not None and r["success"] != r["success_thesis"]]
-    far = [r for r in diffs if abs(r["success"] - r["success_thesis"]) > SUCCESS_TOL]
+        notes.append(f"Quick profile: {n} scenarios; the thesis counts successes out of 100 "
+                     f"({', '.join(f'{m} {k}' for m, k in TABLE_6_2.items())}).")
+    diffs = [r for r in rows if r["method"] in TABLE_6_2 and r["success"] != TABLE_6_2[r["method"]] * n / 100]
     if diffs:
-        notes.append("Success counts differ for " + ", ".join(f"{r['method']} ({r['success']} vs {r['success_thesis']})"
-                                                               for r in diffs) +
+        notes.append("Success counts differ for " + ", ".join(f"{r['method']} ({r['success']} of {n} vs "
+                                                               f"{TABLE_6_2[r['method']]} of 100)" for r in diffs) +
                      ". Our scenarios are drawn by our seeded 6.6.1 generator, not the thesis' (which is not "
                      "printed); M5 fails exactly when the 0.08-risk cells wall the goal off (tested against a "
                      "flood fill), which some draws do.")
-    counts = ", ".join(f"{r['method']} {r['success']}" for r in rows if r["method"] in THESIS_METHODS)
-    if missing:
-        status, cause = "differs", f"not every method is in the study yet (missing: {', '.join(missing)})"
-    elif n != 100:
-        status, cause = "approximate", (f"quick profile: successes out of {n} scenarios ({counts}), not compared with "
-                                        "the printed counts out of 100")
-    elif not diffs:
-        status, cause = "reproduced", ""
-    elif not far:
-        status, cause = "approximate", (
-            "the thesis' 100 scenarios are not printed, ours are drawn by our seeded 6.6.1 generator: every count "
-            f"within {SUCCESS_TOL} of the printed one ("
-            + ", ".join(f"{r['method']} {r['success']} vs {r['success_thesis']}" for r in diffs) + ")")
-    else:
-        status, cause = "differs", (
-            "success counts beyond the scatter of another draw of 100 scenarios: "
-            + ", ".join(f"{r['method']} {r['success']} vs {r['success_thesis']}" for r in far)
-            + f" (tolerance {SUCCESS_TOL})")
-    return Result("table-6.2", "Success rate of the five methods", rows, notes, status, data=data, cause=cause)
+    notes.append(f"Status: a count is within the scatter of another draw of scenarios when Fisher's exact test of "
+                 f"ours (k of {n}) against the printed (K of 100) does not reject equal success rates at the "
+                 f"{SUCCESS_LEVEL:g} level: 'approximate' when every count is, 'differs' otherwise.")
+    res = Result("table-6.2", "Success rate of the five methods", rows, notes, data=data)
+    return res.set_status(*rule_status("table-6.2", res))
 
 
 # -- table 6.1 --------------------------------------------------------------------------------
@@ -196,21 +188,6 @@ MEASURES = {
     "Fast computation": ("peak_waypoint_time", "median of the maximum time to compute a waypoint"),
     "Global optimality": ("risk_regret", "median excess of the path's risk integral over the best method's"),
 }
-
-
-def _kendall(a: list[str], b: list[str]) -> float:
-    common = [m for m in a if m in b]
-    n = len(common)
-    if n < 2:
-        return float("nan")
-    pa = {m: i for i, m in enumerate(a)}
-    pb = {m: i for i, m in enumerate(b)}
-    s = 0
-    for i in range(n):
-        for j in range(i + 1, n):
-            x, y = common[i], common[j]
-            s += np.sign(pa[x] - pa[y]) * np.sign(pb[x] - pb[y])
-    return float(s / (n * (n - 1) / 2))
 
 
 @register("table-6.1", "Summarised comparison of the five methods (ranked from the measurements)", page="study",
@@ -240,10 +217,10 @@ def table_6_1(profile: str) -> Result:
             if is_timing(q):  # a measurement of the machine: shown under timing columns, no status rests on it
                 row.update({"ranking": None, "measured_by": how + " (a measurement of the machine)",
                             "kendall_tau": None, "ranking_by_compute_time": " ".join(ranking),
-                            "kendall_tau_by_compute_time": _kendall(ranking, printed.split())})
+                            "kendall_tau_by_compute_time": kendall_tau(ranking, printed.split())})
             else:
                 row.update({"ranking": " ".join(ranking), "measured_by": how,
-                            "kendall_tau": _kendall(ranking, printed.split())})
+                            "kendall_tau": kendall_tau(ranking, printed.split())})
         else:
             row.update({"ranking": None, "measured_by": "qualitative (not measurable from runs)",
                         "kendall_tau": None})
@@ -256,24 +233,15 @@ def table_6_1(profile: str) -> Result:
         "methods, not of runs: the printed order is kept and discussed in the book.",
         "Fast computation is ranked from measured computation times, which depend on the machine and its load: "
         "its ranking is shown under timing columns and the status does not rest on it.",
-        "Status: 'approximate' while the measured rankings agree with the printed ones at least as often as they "
-        "disagree (mean Kendall's tau >= 0), 'differs' otherwise."]
-    taus = {r["parameter"]: r["kendall_tau"] for r in rows if r["kendall_tau"] is not None}
-    finite = [t for t in taus.values() if np.isfinite(t)]
-    tau_txt = ", ".join(f"{p.lower()} {t:+.1f}" for p, t in taus.items())
+        f"Status: 'approximate' when every measured ranking agrees with the printed one, Kendall's tau at least "
+        f"{KENDALL_MIN:g} (at most two of the ten pairs of methods in the other order, which 12 % of random "
+        "orders reach; tau >= 0 passes 59 % of them), 'differs' otherwise."]
     missing = [m for m in THESIS_METHODS if m not in present]
-    if missing:
-        status, cause = "differs", f"not every method is in the study yet (missing: {', '.join(missing)})"
-    elif finite and float(np.mean(finite)) >= 0.0:
-        status, cause = "approximate", (
-            f"a qualitative ranking: {len(taus)} of {len(rows)} rows measured from the study's runs on unprinted "
-            f"scenarios, Kendall's tau against the printed order {tau_txt}; fast computation is timed, the other "
-            f"{len(rows) - len(taus) - 1} kept as printed")
-    else:
-        status, cause = "differs", ("the rankings measured from the study's runs disagree with the printed ones more "
-                                    f"often than they agree (Kendall's tau {tau_txt})")
-    return Result("table-6.1", "Summarised comparison of the five methods (ranked from the measurements)", rows,
-                  notes, status, data=data, cause=cause)
+    res = Result("table-6.1", "Summarised comparison of the five methods (ranked from the measurements)", rows,
+                 notes, data=data)
+    evidence = (Evidence("outside", f"not every method is in the study yet (missing: {', '.join(missing)})")
+                if missing else None)
+    return res.set_status(*rule_status("table-6.1", res, evidence))
 
 
 # -- figures 6.11-6.17: the representative scenario ---------------------------------------------
@@ -289,10 +257,6 @@ def _scenario_fig(target: str, method: str | None, title: str):
         rows = [{"scenario": rep, "threats": len(sc.threats)}]
         notes = [f"Scenario {rep} of our seeded generator (seed {rep}); the thesis' scenario 23 is not printed, so "
                  "only the kind of picture can be compared."]
-        status = "approximate"
-        cause = ("the thesis' scenario 23 is not printed: "
-                 + (f"{NAMES[method]} on scenario {rep}" if method is not None else f"scenario {rep}")
-                 + " of our seeded 6.6.1 generator instead, so only the kind of picture compares")
         if method is not None:
             if f"path_{method}" not in data:
                 rows[0].update({"method": method, "reached": None})
@@ -304,7 +268,8 @@ def _scenario_fig(target: str, method: str | None, title: str):
                     "length": float(data[f"length_{method}"][i]), "peak_risk": float(data[f"peak_risk_{method}"][i]),
                     "average_risk": float(data[f"average_risk_{method}"][i]),
                     "flight_time": float(data[f"flight_time_{method}"][i])})
-        return Result(target, title, rows, notes, status, data=data, cause=cause)
+        res = Result(target, title, rows, notes, data=data)
+        return res.set_status(*rule_status(target, res))
 
     return f
 
@@ -373,30 +338,22 @@ def _hundred_fig(target: str):
         holds = bool(test(data, present)) if all(m in present for m in needed) and present else None
         timed = is_timing(q)
         # a claim about computation times is checked on this machine's measurements: a timing column
+        evidence = _evidence(target, data, present) if holds is not None and not timed else None
         rows.append({"claim": claim, "holds_by_compute_time": holds, "holds_by_compute_time_thesis": True} if timed
-                    else {"claim": claim, "holds": holds, "holds_thesis": True})
+                    else {"claim": claim, "holds": holds, "holds_thesis": True, "evidence": evidence})
         notes = _missing_note(data)
-        status = "approximate" if holds or (timed and holds is not None) else "differs"
-        n = int(data["n"])
-        if timed and holds is not None:
+        if timed:
             notes.append("Computation times depend on the machine and its load: the claim is checked on this run's "
                          "measurements (a timing column) and the status does not rest on it.")
-            cause = (f"the thesis prints the plot only, on unprinted scenarios and another machine; its claim "
-                     f"'{claim}' is about computation times, which measure the machine, so it is checked in a "
-                     "timing column only")
         elif holds is None:
             notes.append("The claim cannot be checked before every method it names is in the study.")
-            cause = f"not checkable yet: the claim '{claim}' names a method not in the study"
         elif not holds:
             notes.append(f"The thesis' statement does not hold in the study's runs: {claim}.")
-            cause = (f"the thesis' claim '{claim}' does not hold in the study's {n} runs "
-                     f"({_evidence(target, data, present)})")
         else:
             notes.append("The thesis prints these as plots without numbers; its statement about them holds in the "
                          "study's runs.")
-            cause = (f"the thesis prints the plot only, on unprinted scenarios; its claim '{claim}' holds in the "
-                     f"study's {n} runs ({_evidence(target, data, present)})")
-        return Result(target, title, rows, notes, status, data=data, cause=cause)
+        res = Result(target, title, rows, notes, data=data)
+        return res.set_status(*rule_status(target, res))
 
     return f
 

@@ -3,7 +3,8 @@
 The thesis proposes the architecture (7.1-7.9) and ends with "theoretically this
 architecture looks promising but extensive simulation needs to be done"; it prints no
 simulation, so there is nothing to compare with.  These targets run the seeded mission of
-:func:`uavtraj.coop.default_mission` to the end and report what the thesis asks for.
+:func:`uavtraj.coop.default_mission` to the end and report what the thesis asks for; by the
+rule (:mod:`uavtraj.reproduce._rules`) their status is ``new``.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import numpy as np
 from ..coop.mission import default_mission, mission_from_scenario
 from ..coop.simulation import MissionResult, simulate
 from ..plotting import ch7 as plots
+from ._facts import rule_status
 from ._registry import register
 from ._result import Result
 
@@ -96,7 +98,8 @@ def _mission(target: str, title: str, profile: str, *, events: bool) -> Result:
     data["uav_table"] = [{k: (v if not isinstance(v, float) or np.isfinite(v) else None) for k, v in u.items()}
                          for u in res.uavs]
     data["target_table"] = [{k: v for k, v in t.items() if k != "history"} for t in res.targets]
-    return Result(target, title, rows, notes=notes, data=data)
+    out = Result(target, title, rows, notes=notes, data=data)
+    return out.set_status(*rule_status(target, out))
 
 
 # -- figure adapters: a mission's arrays (MissionResult.to_data) -> the arguments of uavtraj.plotting.ch7 ---------
