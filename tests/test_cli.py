@@ -37,10 +37,10 @@ def test_reproduce_list_and_json(tmp_path, capsys):
     code, out, _ = run(capsys, "reproduce", "fig-5.3", "--json", "--profile", "quick", "--out", str(tmp_path))
     js = json.loads(out)
     assert set(js) == {"target", "title", "rows", "notes", "status", "cause"}
-    assert js["target"] == "fig-5.3" and js["status"] == "reproduced"
+    assert js["target"] == "fig-5.3" and js["status"] == "illustrative"
     assert (tmp_path / "fig-5.3.json").exists() and (tmp_path / "fig-5.3.png").exists()
     code, out, _ = run(capsys, "reproduce", "fig-5.1", "--profile", "quick")
-    assert code == 0 and "status: reproduced" in out
+    assert code == 0 and "status: illustrative" in out
 
 
 def bad_file(tmp_path, mutate, suffix=".json"):
@@ -91,7 +91,7 @@ def test_reproduce_all_prints_one_line_per_target(tmp_path, capsys, monkeypatch)
     code, out, _ = run(capsys, "reproduce", "--all", "--jobs", "2", "--profile", "quick")
     assert code == 0
     lines = out.strip().splitlines()
-    assert sorted(ln.split()[0] for ln in lines[:2]) == ["fig-5.1", "fig-5.2"] and "reproduced" in lines[0]
+    assert sorted(ln.split()[0] for ln in lines[:2]) == ["fig-5.1", "fig-5.2"] and "illustrative" in lines[0]
     assert lines[-1].startswith("2 computed") and "0 failed" in lines[-1]
     code, out, _ = run(capsys, "reproduce", "--all", "--profile", "quick")
     assert code == 0 and out.count("cached") == 3          # two lines and the summary

@@ -128,7 +128,7 @@ def test_cli_scenario_without_a_mission_exits_2(tmp_path, capsys):
 def test_ch7_mission_target_rows(tmp_path):
     res = reproduce.run("ch7-mission", "quick")
     js = res.to_json()
-    assert js["status"] == "reproduced" and any("New result" in n for n in js["notes"])
+    assert js["status"] == "new" and any("New result" in n for n in js["notes"])
     rows = js["rows"]
     assert [list(r) for r in rows] == [UAV_KEYS] * 4 + [SUMMARY_KEYS]
     assert sorted(r["class"] for r in rows[:4]) == ["attack", "attack", "recognition", "recognition"]

@@ -112,8 +112,12 @@ def _draws(ax, pts) -> bool:
 def test_ch6_targets_run_and_draw(tid):
     res = reproduce.run(tid, "quick")
     js = res.to_json()
-    # the thesis prints no coordinates for fig. 6.9, so the tuned path is a redrawing (approximate)
-    assert js["status"] == ("approximate" if tid == "fig-6.9" else "reproduced") and js["rows"] and js["notes"]
+    # the thesis prints no coordinates (random threats, an unprinted scenario): drawings on other inputs
+    # are illustrative; the LCLR demonstration, which the thesis only proposes, is new; eq. 6.3.1's claim
+    # (three points approximate the exposure integral) holds on every edge: reproduced
+    want = {"lclr-demo": "new", "eq-6.3.1": "reproduced"}.get(tid, "illustrative")
+    assert js["status"] == want and js["rows"] and js["notes"]
+    assert want != "illustrative" or "other inputs" in js["cause"]
     json.dumps(js, allow_nan=False)
     assert reproduce.get(tid).page == "graph"
     figs = res.figures()

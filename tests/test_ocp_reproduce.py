@@ -41,7 +41,8 @@ def test_table_3_3_rows_with_and_without_minimiser():
 def test_single_radar_figures(tid):
     res = reproduce.run(tid, "quick")
     row = res.rows[0]
-    assert res.status == "reproduced"
+    # the thesis prints a picture on a geometry it does not give: illustrative, with our own checks exact
+    assert res.status == "illustrative" and res.cause.startswith("the thesis prints a picture only")
     assert row["radius_error"] < 1e-6 and row["cost_error"] < 1e-6
     assert row["J_closed"] == pytest.approx(row["J_chord"], rel=1e-12)
 

@@ -32,8 +32,9 @@ def test_json_contract_and_figures(tid):
     js = res.to_json()
     assert list(js) == ["target", "title", "rows", "notes", "status", "cause"] and js["rows"]
     json.dumps(js, allow_nan=False)
-    # inputs the thesis does not print: none of these is reproduced digit for digit
-    assert js["status"] in ("approximate", "differs") and js["cause"] and js["notes"]
+    # inputs the thesis does not print: none of these is reproduced digit for digit, and a figure the
+    # thesis prints without numbers is illustrative by the rule
+    assert js["status"] in ("approximate", "differs", "illustrative") and js["cause"] and js["notes"]
     for row in js["rows"]:
         for k in row:
             if k.endswith("_thesis"):

@@ -29,7 +29,8 @@ def test_json_contract(tid):
     js = reproduce.run(tid, "quick").to_json()
     assert list(js) == ["target", "title", "rows", "notes", "status", "cause"]
     assert js["target"] == tid and js["status"] in reproduce.STATUSES and js["rows"]
-    assert js["status"] == "reproduced" and js["cause"] == ""
+    # the thesis prints these figures without numbers: a drawing of its equations is illustrative by the rule
+    assert js["status"] == "illustrative" and js["cause"].startswith("the thesis prints a picture only")
     json.dumps(js, allow_nan=False)  # strictly valid JSON
     for row in js["rows"]:  # every _thesis column has its twin
         for k in row:
@@ -96,10 +97,10 @@ def test_each_target_has_its_own_cache_entry():
 def test_damaged_cache_entry_is_recomputed():
     from uavtraj.reproduce import _cache
 
-    reproduce.run("fig-5.1", "quick", force=True)
+    first = reproduce.run("fig-5.1", "quick", force=True).to_json()
     js, _ = _cache._cache_paths("fig-5.1", "quick")
     js.write_text("{not json")
-    assert reproduce.run("fig-5.1", "quick").status == "reproduced"
+    assert reproduce.run("fig-5.1", "quick").to_json() == first
 
 
 def test_result_requires_a_cause_and_a_note_unless_reproduced():
@@ -228,7 +229,7 @@ def test_a_failing_target_is_reported_and_the_others_still_computed(tmp_path, mo
     done = reproduce.compute_all("quick", jobs=1, ids=["fig-5.1", "fig-5.2", "fig-5.3"])
     by = {c.target: c for c in done}
     assert by["fig-5.2"].status == "failed" and by["fig-5.2"].error == "RuntimeError: boom"
-    assert by["fig-5.1"].status == by["fig-5.3"].status == "reproduced"
+    assert by["fig-5.1"].status == by["fig-5.3"].status == "illustrative"
     real_all = reproduce.compute_all
     monkeypatch.setattr(reproduce, "compute_all", lambda prof, **kw: real_all(prof, ids=["fig-5.2"], **kw))
     assert main(["reproduce", "--all", "--profile", "quick"]) == 1
