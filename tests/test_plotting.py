@@ -217,8 +217,11 @@ def test_study_figures():
                              {"M1": np.array([1, 1]), "M4": np.array([1, 0])})
     assert len(ax.lines) == 3 and [ln.get_label() for ln in ax.lines[:2]] == ["M1 tuned Voronoi", "M4 MILP"]
     assert np.allclose(_xy(ax.lines[2]), [[2.0, 50.0]]) and ax.get_yscale() == "log"   # M4's failure, crossed
-    fig, ax = study.table_6_2(["M1", "M2"], [9, 7], [100, None], 10)
-    assert [p.get_height() for p in ax.patches] == [9, 7, 100, 0] and ax.get_ylabel() == "successes out of 10"
+    # ours out of 10, the printed counts out of 100: both in percent, the thesis' bars drawn
+    fig, ax = study.table_6_2(["M1", "M2"], [9, 7], [10, 10], [100, 98], [100, 100])
+    assert [p.get_height() for p in ax.patches] == pytest.approx([90.0, 70.0, 100.0, 98.0])
+    assert ax.get_ylabel() == "success [%]"
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["ours (of 10 scenarios)", "thesis (of 100)"]
 
 
 # -- chapter 7 -----------------------------------------------------------------------------------------------

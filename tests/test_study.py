@@ -15,7 +15,9 @@ from scipy import ndimage
 
 from uavtraj import Area, Scenario, Threat, Vehicle, random_scenario
 from uavtraj.cli import main
-from uavtraj.study import BouncingConfig, Plan, bouncing_plan, cell_risk_grid, evaluate, load_records, run_study
+from uavtraj.risk import overall_risk
+from uavtraj.study import (RISK_FLOOR, BouncingConfig, Plan, bouncing_plan, cell_risk_grid, evaluate, load_records,
+                           run_study)
 from uavtraj.study.runner import METHODS, register_method
 
 STABLE = ("method", "scenario", "seed", "success", "status", "peak_risk", "average_risk", "length", "flight_time",
@@ -33,7 +35,7 @@ def test_bouncing_flies_straight_without_threats():
     assert p.status == "reached" and p.extra["bounces"] == 0 and set(p.extra["phases"]) == {1}
     m = evaluate(p, empty())
     assert m.length == pytest.approx(160 * math.sqrt(2), rel=0.02)  # diagonal cells: the straight line
-    assert m.peak_risk == 0.0 and m.success
+    assert m.peak_risk_floored == 0.0 and m.success
 
 
 def _clear_start_seeds(n):
@@ -93,10 +95,14 @@ def test_metrics_of_a_straight_line():
     L = 160 * math.sqrt(2)
     assert m.length == pytest.approx(L, rel=1e-12)
     assert m.flight_time == pytest.approx(L * 1000 / 200.0, rel=1e-12)
-    assert (m.peak_risk, m.average_risk, m.success, m.peak_waypoint_time) == (0.0, 0.0, True, 0.01)
+    assert (m.peak_risk_floored, m.average_risk_floored, m.success, m.peak_waypoint_time) == (0.0, 0.0, True, 0.01)
+    # without threats only the height term of eq. 5.2.7 is left: the same at every point of a level flight
+    level = float(overall_risk(np.array([[100.0, 100.0, 2.0]]), sc)[0])
+    assert 0.0 < level < 1e-6
+    assert m.peak_risk == pytest.approx(level, rel=1e-12) and m.average_risk == pytest.approx(level, rel=1e-12)
 
 
-def test_metrics_count_low_risk_as_zero_and_average_over_time():
+def test_metrics_average_over_time_and_the_thesis_floor_apart():
     th = Threat((100.0, 100.0, 0.0), 27.0)
     sc = empty([th])
     p = Plan(np.array([[20.0, 20.0, 2.0], [180.0, 180.0, 2.0]]), np.array([0.0, 1000.0]), np.array([0.0]), "reached")
@@ -106,9 +112,16 @@ def test_metrics_count_low_risk_as_zero_and_average_over_time():
     q = Plan(np.array([[20.0, 20.0, 2.0], [100.0, 100.0, 2.0], [180.0, 180.0, 2.0]]), np.array([0.0, 100.0, 1000.0]),
              np.array([0.0, 0.0]), "reached")
     assert evaluate(q, sc).average_risk > m.average_risk
-    # far from the threat the 0.08 floor removes the soft tail entirely
+    # the thesis' scoring (6.6.1) counts risk below 0.08 as 0: far from the threat it removes the soft tail,
+    # which the plain risk keeps (its peak is the risk at the closest approach, (20, 100) km, a sample point)
     far = Plan(np.array([[20.0, 20.0, 2.0], [20.0, 180.0, 2.0]]), None, np.array([0.0]), "reached")
-    assert evaluate(far, sc).peak_risk == 0.0
+    mf = evaluate(far, sc)
+    assert mf.peak_risk_floored == 0.0 and mf.average_risk_floored == 0.0
+    closest = float(overall_risk(np.array([[20.0, 100.0, 2.0]]), sc)[0])
+    assert 0.0 < closest < RISK_FLOOR and mf.peak_risk == pytest.approx(closest, rel=1e-12)
+    assert 0.0 < mf.average_risk < mf.peak_risk
+    # above the floor both scorings agree on the peak
+    assert m.peak_risk_floored == m.peak_risk and m.average_risk_floored <= m.average_risk
     # not reaching the goal is not a success, whatever the status says
     short = Plan(np.array([[20.0, 20.0, 2.0], [100.0, 20.0, 2.0]]), None, np.array([0.0]), "reached")
     assert not evaluate(short, sc).success
@@ -243,3 +256,34 @@ def test_no_study_status_rests_on_a_measured_time(monkeypatch):
     monkeypatch.setattr(ch6_study, "_arrays", lambda profile: {**data, **shuffled})
     for t in ids:
         assert _facts(reproduce.get(t).func("quick").to_json()) == before[t], t
+
+
+def test_failures_say_how_a_failed_run_ended():
+    """The ending of a failed run, from its path: the distances are those of the drawn points to the goal."""
+    from uavtraj.reproduce.ch6_study import failures
+    from uavtraj.study.runner import scenario_seed
+
+    sc = random_scenario("comparison", scenario_seed(0, 4))
+    gx, gy = sc.vehicles[0].goal[:2]
+    assert (sc.area.xmin, sc.area.xmax, sc.area.ymin, sc.area.ymax) == (0.0, 200.0, 0.0, 200.0)
+    # scenario 4: straight out of the area through x = 200 at 5 points 40 km apart, 400 s of flight (100 s per step)
+    assert gx == 180.0
+    away = [[130.0, gy], [170.0, gy], [210.0, gy], [250.0, gy], [290.0, gy]]
+    # scenario 5: stays inside, closest at the second point (10 km from the goal)
+    stay = [[gx - 30.0, gy], [gx - 10.0, gy], [gx - 20.0, gy]]
+    recs = [{"method": "M4", "scenario": 4, "success": False, "status": "max_time", "flight_time": 400.0, "path": away,
+             "extra": {"node_limit_steps": 2, "rescue": 0}},
+            {"method": "M4", "scenario": 5, "success": False, "status": "max_time", "flight_time": 20.0, "path": stay,
+             "extra": {}},
+            {"method": "M4", "scenario": 6, "success": True, "status": "reached", "flight_time": 1.0, "path": stay},
+            {"method": "M1", "scenario": 4, "success": False, "status": "no_path", "path": []},
+            {"method": "M4", "scenario": 12, "success": False, "status": "max_time", "flight_time": 1.0, "path": stay}]
+    a, b = failures(recs, "M4", 10)
+    assert (a["scenario"], b["scenario"]) == (4, 5)              # successes, other methods, scenarios >= n left out
+    assert a["ending"] == "left the area" and a["left_area_time"] == pytest.approx(200.0)   # x = 210 at point 2
+    assert a["final_distance_km"] == pytest.approx(110.0) and a["closest_km"] == pytest.approx(10.0)
+    assert a["closest_time"] == pytest.approx(100.0) and a["budget_steps"] == 2
+    # last quarter: from point 3 (t = 300 s) to point 4 (400 s), 40 km further away: 400 m/s
+    assert a["receding_m_s"] == pytest.approx(1000.0 * 40.0 / 100.0) and (a["end_x_km"], a["end_y_km"]) == (290.0, gy)
+    assert b["ending"] == "inside the area" and b["left_area_time"] is None
+    assert (b["closest_km"], b["closest_time"], b["final_distance_km"]) == pytest.approx((10.0, 10.0, 20.0))

@@ -140,19 +140,19 @@ fig_6_21 = _per_scenario_figure(21, "total computation time [s]", "total computa
 fig_6_22 = _per_scenario_figure(22, "flight time [s]", "flight time [s]", False)
 
 
-def table_6_2(methods: Sequence[str], success: Sequence[int], success_thesis: Sequence[int | None], scenarios: int,
-              ax: Any = None):
-    """Table 6.2 as bars: successes per method, ours beside the thesis'.
+def table_6_2(methods: Sequence[str], success: Sequence[int], scenarios: Sequence[int],
+              success_thesis: Sequence[int], scenarios_thesis: Sequence[int], ax: Any = None):
+    """Table 6.2 as bars: the share of scenarios each method succeeds on, ours beside the thesis'.
+
+    Both are drawn in percent, each out of its own number of scenarios, which the legend names.
 
     Parameters
     ----------
     methods : sequence of str
-    success : sequence of int
-        Our number of successes of each method.
-    success_thesis : sequence of int or None
-        The printed number (None: not printed; drawn as 0).
-    scenarios : int
-        Number of scenarios of the study (the y label).
+    success, scenarios : sequence of int
+        Our successes of each method and the scenarios they are out of.
+    success_thesis, scenarios_thesis : sequence of int
+        The printed successes and the scenarios they are out of.
 
     Returns
     -------
@@ -160,9 +160,13 @@ def table_6_2(methods: Sequence[str], success: Sequence[int], success_thesis: Se
     """
     fig, ax = fig_ax(ax, figsize=(5.5, 3.2))
     x = np.arange(len(methods))
-    ax.bar(x - 0.2, list(success), 0.4, label="ours", color="tab:blue")
-    ax.bar(x + 0.2, [s or 0 for s in success_thesis], 0.4, label="thesis", color="0.7")
+    ours = 100.0 * np.asarray(success, dtype=float) / np.asarray(scenarios, dtype=float)
+    printed = 100.0 * np.asarray(success_thesis, dtype=float) / np.asarray(scenarios_thesis, dtype=float)
+    n, n_t = sorted(set(int(k) for k in scenarios)), sorted(set(int(k) for k in scenarios_thesis))
+    ax.bar(x - 0.2, ours, 0.4, label=f"ours (of {'/'.join(map(str, n))} scenarios)", color="tab:blue")
+    ax.bar(x + 0.2, printed, 0.4, label=f"thesis (of {'/'.join(map(str, n_t))})", color="0.6")
     ax.set_xticks(x, list(methods))
-    ax.set_ylabel(f"successes out of {scenarios}")
-    ax.legend(fontsize=8)
+    ax.set_ylabel("success [%]")
+    ax.set_ylim(0, 118)
+    ax.legend(fontsize=8, loc="upper center", ncol=2, frameon=False)
     return fig, ax

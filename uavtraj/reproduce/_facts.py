@@ -126,6 +126,9 @@ TARGET_FACTS: dict[str, Facts] = {
     "ch7-mission": Facts("nothing", on="the architecture of 7.1-7.8, simulated to the end of a seeded mission"),
     "ch7-robustness": Facts("nothing", on="the mission of ch7-mission with a UAV lost and communication outages"),
     "lclr-demo": Facts("nothing", on="the length-constrained least-risk paths of 6.5.2, exact, on scenario 23"),
+    # the success rate of 4.12's random scenarios, tested like table 6.2's counts
+    "ex-4.12": Facts("numbers", "other", "seeded draws of the 4.12 generator: the thesis' 100 scenarios are not "
+                                         "printed", SuccessCounts("printed_success", key="variant")),
 }
 
 

@@ -518,7 +518,7 @@ def fisher_exact_p(k1: int, n1: int, k2: int, n2: int) -> float:
 
 @dataclass(frozen=True)
 class SuccessCounts(Spec):
-    """Success counts (rows ``method``, ``success`` out of ``scenarios``) against the printed ones out of ``out_of``.
+    """Success counts (rows ``key``, ``success`` out of ``scenarios``) against the printed ones out of ``out_of``.
 
     A count is within the scatter of another draw of the scenarios when Fisher's exact test
     (:func:`fisher_exact_p`) does not reject equal success rates at ``level``; it agrees to the
@@ -527,30 +527,33 @@ class SuccessCounts(Spec):
     Attributes
     ----------
     printed : str
-        Key of the result's data holding the printed counts, ``{method: count}``.
+        Key of the result's data holding the printed counts, ``{name: count}``.
     out_of : int
         The number of scenarios the printed counts are out of.
     level : float
+    key : str
+        The column of a row that names what was counted (a method, a variant).
     """
 
     printed: str
     out_of: int = 100
     level: float = SUCCESS_LEVEL
+    key: str = "method"
 
     def measure(self, result: Result) -> Evidence:
         printed = {str(m): int(k) for m, k in dict(result.data[self.printed]).items()}
-        rows = [r for r in result.rows if r.get("method") in printed]
-        missing = [m for m in printed if m not in {r["method"] for r in rows}]
+        rows = [r for r in result.rows if r.get(self.key) in printed and "success" in r]
+        missing = [m for m in printed if m not in {r[self.key] for r in rows}]
         if missing:
             return Evidence("outside", f"not every method is in the study yet (missing: {', '.join(missing)})")
         exact, within, parts, far = True, True, [], []
         for r in rows:
-            k, n, K = int(r["success"]), int(r["scenarios"]), printed[r["method"]]
+            k, n, K = int(r["success"]), int(r["scenarios"]), printed[r[self.key]]
             p = fisher_exact_p(k, n, K, self.out_of)
             exact = exact and n == self.out_of and k == K
             ok = p >= self.level
             within = within and ok
-            text = f"{r['method']} {k}/{n} vs {K}/{self.out_of}" + ("" if ok else f" (p = {p:.2g})")
+            text = f"{r[self.key]} {k}/{n} vs {K}/{self.out_of}" + ("" if ok else f" (p = {p:.2g})")
             parts.append(text)
             if not ok:
                 far.append(text)

@@ -25,6 +25,7 @@ from ..plotting import ch4 as plots
 from ..plotting import placeholder
 from ..risk import overall_risk
 from ..scenario import random_scenarios
+from ._facts import rule_status
 from ._registry import register
 from ._result import Result
 
@@ -727,6 +728,8 @@ def _dynamic_summary(a: dict[str, np.ndarray]) -> dict[str, Any]:
     """One ex-4.12 row from the per-scenario arrays: success rate, computation, risk, flight time."""
     ok = a["reached"].astype(bool)
     return {
+        "scenarios": int(ok.size), "scenarios_thesis": 100, "success": int(ok.sum()),
+        "success_thesis": round(100 * EX12_SUCCESS_THESIS),
         "success_rate": float(ok.mean()), "success_rate_thesis": EX12_SUCCESS_THESIS,
         "peak_step_time": float(a["peak_time"].max()), "peak_step_time_thesis": EX12_TIME_LIMIT,
         "steps_over_limit": int(a["node_limit_steps"].sum() + a["time_limit_steps"].sum()),
@@ -818,8 +821,11 @@ def ex_4_12(profile: str) -> Result:
     if quick:
         notes.insert(0, "Quick profile: 5 scenarios with 5 s steps, three UAVs for 300 s only "
                         "(the full profile: 100 scenarios, 1 s steps).")
-    rate = next((r["success_rate"] for r in rows if "success_rate" in r), float("nan"))
-    cause = (f"success rate {100 * rate:.0f} % against the thesis' {100 * EX12_SUCCESS_THESIS:.0f} %, on seeded random "
-             "scenarios of the 4.12 generator: the thesis' 100 scenarios are not printed")
-    return Result("ex-4.12", "Dynamic boundaries: 100 random scenarios and three UAVs (4.12, figs. 4.18-4.21)", rows,
-                  notes=notes, status="approximate", cause=cause, data=data)
+    # the printed success rate (99 of 100) is of the printed cost; the rule tests our count like table 6.2's
+    data["printed_success"] = {"printed cost": round(100 * EX12_SUCCESS_THESIS)}
+    notes.append("Status: the success count of the printed cost is within the scatter of another draw of scenarios "
+                 "when Fisher's exact test of ours (k of n) against the printed (99 of 100) does not reject equal "
+                 "success rates at the 0.05 level, the rule of table 6.2.")
+    res = Result("ex-4.12", "Dynamic boundaries: 100 random scenarios and three UAVs (4.12, figs. 4.18-4.21)", rows,
+                 notes=notes, data=data)
+    return res.set_status(*rule_status("ex-4.12", res))

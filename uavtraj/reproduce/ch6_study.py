@@ -25,6 +25,7 @@ import numpy as np
 
 from ..plotting import study as plots
 from ..scenario import random_scenario
+from ..study.runner import scenario_seed
 from ._cache import cache_dir
 from ._facts import rule_status
 from ._registry import register
@@ -38,7 +39,7 @@ NAMES = {"M1": "tuned Voronoi", "M2": "visibility line", "M3": "probabilistic lo
          "M4": "MILP receding horizon", "M5": "bouncing", "M5-0.1": "bouncing, threshold 0.1",
          "M3-PA": "probabilistic with point-mass limits", "line": "straight line"}
 QUANTITIES = ("success", "peak_waypoint_time", "total_compute_time", "peak_risk", "average_risk", "length",
-              "flight_time")
+              "flight_time", "peak_risk_floored", "average_risk_floored")
 REPRESENTATIVE = 23  # the thesis' representative scenario (fig. 6.11)
 
 
@@ -84,7 +85,8 @@ def _per_scenario_adapter(fn: Any, q: str) -> Any:
 def _table_6_2(res: Result, ax: Any = None):
     rows = [row for row in res.rows if row["method"] in THESIS_METHODS]
     return plots.table_6_2([row["method"] for row in rows], [row["success"] for row in rows],
-                           [row.get("success_thesis") for row in rows], rows[0]["scenarios"] if rows else 0, ax=ax)
+                           [row["scenarios"] for row in rows], [row["success_thesis"] for row in rows],
+                           [row["scenarios_thesis"] for row in rows], ax=ax)
 
 
 def n_scenarios(profile: str) -> int:
@@ -138,6 +140,49 @@ def _median(data: dict[str, Any], q: str, m: str) -> float:
 
 # -- table 6.2 --------------------------------------------------------------------------------
 TABLE_6_2 = {"M1": 100, "M2": 100, "M3": 100, "M4": 99, "M5": 98}
+#: Distance to the goal that counts as arrival in the study's scoring [km] (``uavtraj.study.evaluate``).
+GOAL_TOLERANCE_KM = 2.0
+
+
+def failures(records: Any, method: str, n: int) -> list[dict[str, Any]]:
+    """How each failed run of ``method`` on the first ``n`` scenarios ended, from its flown path.
+
+    The waypoints of a receding-horizon run are one step apart, so waypoint ``i`` of ``K`` is
+    flown at ``flight_time * i / (K - 1)``.
+
+    Returns
+    -------
+    list of dict
+        Per failed scenario: ``scenario``, the planner's ``status``, ``flight_time`` [s], ``final_distance_km``
+        and ``closest_km`` to the goal with the time of the closest approach ``closest_time`` [s],
+        ``left_area_time`` [s] (``None`` when the path stays in the operating area), the end point
+        ``end_x_km``, ``end_y_km``, the mean rate at which the distance to the goal grew over the last
+        quarter of the flight ``receding_m_s`` [m/s], the steps stopped by the node budget
+        (``budget_steps``) or rescued (``rescue_steps``), and ``ending``: ``"left the area"`` or
+        ``"inside the area"``.
+    """
+    out = []
+    for r in sorted((r for r in records if r["method"] == method and r["scenario"] < n and not r["success"]),
+                    key=lambda r: r["scenario"]):
+        sc = random_scenario("comparison", scenario_seed(0, r["scenario"]))
+        P = np.asarray(r.get("path") or np.zeros((0, 2)), dtype=float).reshape(-1, 2)
+        T = float(r.get("flight_time") or 0.0)
+        extra = r.get("extra") or {}
+        row: dict[str, Any] = {"scenario": r["scenario"], "status": r["status"], "flight_time": T}
+        if len(P) >= 2:
+            t = T * np.arange(len(P)) / (len(P) - 1)
+            d = np.linalg.norm(P - np.asarray(sc.vehicles[0].goal[:2]), axis=1)
+            out_of = [i for i, p in enumerate(P) if not sc.area.contains(p, check_altitude=False)]
+            k = (3 * len(P)) // 4
+            rate = 1000.0 * (d[-1] - d[k]) / (t[-1] - t[k]) if t[-1] > t[k] else 0.0
+            row.update({"final_distance_km": float(d[-1]), "closest_km": float(d.min()),
+                        "closest_time": float(t[int(np.argmin(d))]),
+                        "left_area_time": float(t[out_of[0]]) if out_of else None,
+                        "end_x_km": float(P[-1, 0]), "end_y_km": float(P[-1, 1]), "receding_m_s": float(rate)})
+        row.update({"budget_steps": int(extra.get("node_limit_steps", 0)), "rescue_steps": int(extra.get("rescue", 0)),
+                    "ending": "left the area" if row.get("left_area_time") is not None else "inside the area"})
+        out.append(row)
+    return out
 
 
 @register("table-6.2", "Success rate of the five methods", page="study", group="study", heavy=True,
@@ -149,10 +194,12 @@ def table_6_2(profile: str) -> Result:
     rows = []
     for m in _present(data):
         ok = int(np.nansum(data[f"success_{m}"]))
-        row = {"method": m, "name": NAMES[m], "scenarios": n, "success": ok}
+        row = {"method": m, "name": NAMES[m], "scenarios": n, "success": ok, "success_pct": 100.0 * ok / n}
         if m in TABLE_6_2:
-            row["success_thesis"] = TABLE_6_2[m] if n == 100 else None
+            row.update({"scenarios_thesis": 100, "success_thesis": TABLE_6_2[m],
+                        "success_pct_thesis": float(TABLE_6_2[m])})
         rows.append(row)
+    data["failures"] = {m: failures(study_records(profile), m, n) for m in THESIS_METHODS if m in _present(data)}
     notes = _missing_note(data)
     if n != 100:
         notes.append(f"Quick profile: {n} scenarios; the thesis counts successes out of 100 "
@@ -333,6 +380,10 @@ def _hundred_fig(target: str):
         present = [m for m in THESIS_METHODS if m in set(data["methods"].tolist())]
         rows = [{"method": m, f"{q}_median": _median(data, q, m), f"{q}_mean": float(np.nanmean(data[f"{q}_{m}"])),
                  f"{q}_max": float(np.nanmax(data[f"{q}_{m}"]))} for m in present]
+        if f"{q}_floored_{present[0] if present else ''}" in data:   # the thesis' scoring (6.6.1), beside ours
+            for row in rows:
+                x = data[f"{q}_floored_{row['method']}"]
+                row.update({f"{q}_floored_mean": float(np.nanmean(x)), f"{q}_floored_max": float(np.nanmax(x))})
         needed = {"fig-6.19": ["M1"], "fig-6.20": ["M5"], "fig-6.21": ["M4"], "fig-6.18": ["M3"],
                   "fig-6.22": ["M5"]}[target]
         holds = bool(test(data, present)) if all(m in present for m in needed) and present else None

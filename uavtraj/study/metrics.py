@@ -1,8 +1,11 @@
 """The measured quantities of thesis 6.6.2, evaluated with one risk model for every method.
 
 Every path, whichever planner produced it, is scored with the chapter-5 risk model
-(eq. 5.2.7) sampled densely along the flown polyline, with risk below the 6.6.1
-threshold (0.08) counted as 0.
+(eq. 5.2.7) sampled densely along the flown polyline.  The peak and average risk are of
+that risk as it is; the thesis' own scoring (6.6.1: risk below 0.08 counted as 0) is kept
+beside them (``peak_risk_floored``, ``average_risk_floored``).  That scoring is not the
+same for every method: the bouncing method (M5) never enters a cell above 0.08, so its
+floored risk is 0 by construction whatever path it flies.
 """
 
 from __future__ import annotations
@@ -18,7 +21,7 @@ from ..scenario import Scenario
 
 __all__ = ["Plan", "Metrics", "evaluate", "resample", "RISK_FLOOR"]
 
-#: Risk below this is counted as 0 (thesis 6.6.1).
+#: Risk below this is counted as 0 in the thesis' scoring (6.6.1), the ``*_floored`` quantities.
 RISK_FLOOR = 0.08
 
 
@@ -67,13 +70,15 @@ class Metrics:
     total_compute_time : float
         Sum of the waypoint compute times [s] (fig. 6.21).
     peak_risk : float
-        Maximum of the thresholded risk along the path.
+        Maximum of the risk (eq. 5.2.7) along the path.
     average_risk : float
-        Time average of the thresholded risk along the path.
+        Time average of the risk along the path.
     length : float
         Total flight length [km].
     flight_time : float
         [s].
+    peak_risk_floored, average_risk_floored : float
+        The same with risk below ``floor`` counted as 0 (the thesis' scoring, 6.6.1).
     """
 
     success: bool
@@ -83,6 +88,8 @@ class Metrics:
     average_risk: float
     length: float
     flight_time: float
+    peak_risk_floored: float
+    average_risk_floored: float
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -118,7 +125,7 @@ def evaluate(plan: Plan, scenario: Scenario, vehicle: int = 0, *, model: RiskMod
         Index of the vehicle that flew the plan.
     model : RiskModel
     floor : float
-        Risk below ``floor`` counts as 0 (6.6.1: 0.08).
+        Risk below ``floor`` counts as 0 in the ``*_floored`` quantities (6.6.1: 0.08).
     step : float
         Sampling step along the path [km].
     goal_tolerance : float
@@ -133,8 +140,9 @@ def evaluate(plan: Plan, scenario: Scenario, vehicle: int = 0, *, model: RiskMod
     v = scenario.vehicles[vehicle]
     P = np.asarray(plan.waypoints, dtype=float).reshape(-1, 3)
     if len(P) == 0:
+        nan = float("nan")
         return Metrics(False, float(np.max(plan.compute_times, initial=0.0)), float(np.sum(plan.compute_times)),
-                       float("nan"), float("nan"), 0.0, 0.0)
+                       nan, nan, 0.0, 0.0, nan, nan)
     if plan.times is None:
         d = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))])
         T = d * 1000.0 / v.speed  # km -> m, at the initial speed [m/s]
@@ -145,13 +153,9 @@ def evaluate(plan: Plan, scenario: Scenario, vehicle: int = 0, *, model: RiskMod
         risk = np.array([overall_risk(p[None], scenario, t=t, model=model)[0] for p, t in zip(pts, ts)])
     else:
         risk = overall_risk(pts, scenario, model=model)
-    risk = np.where(risk < floor, 0.0, risk)
-    dt = np.diff(ts)
+    floored = np.where(risk < floor, 0.0, risk)
     duration = float(ts[-1] - ts[0])
-    if duration > 0:
-        avg = float(np.sum(0.5 * (risk[1:] + risk[:-1]) * dt) / duration)
-    else:
-        avg = float(risk.mean())
+    avg, avg_floored = (_time_average(r, ts) for r in (risk, floored))
     length = float(np.sum(np.linalg.norm(np.diff(P, axis=0), axis=1)))
     arrived = bool(np.linalg.norm(P[-1, :2] - np.asarray(v.goal[:2])) <= goal_tolerance)
     ct = np.asarray(plan.compute_times, dtype=float)
@@ -163,4 +167,14 @@ def evaluate(plan: Plan, scenario: Scenario, vehicle: int = 0, *, model: RiskMod
         average_risk=avg,
         length=length,
         flight_time=duration,
+        peak_risk_floored=float(floored.max()),
+        average_risk_floored=avg_floored,
     )
+
+
+def _time_average(risk: np.ndarray, ts: np.ndarray) -> float:
+    """Trapezoidal time average of samples ``risk`` at times ``ts`` [s] (their mean for a zero duration)."""
+    duration = float(ts[-1] - ts[0])
+    if duration > 0:
+        return float(np.sum(0.5 * (risk[1:] + risk[:-1]) * np.diff(ts)) / duration)
+    return float(risk.mean())

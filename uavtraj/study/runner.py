@@ -47,8 +47,8 @@ __all__ = ["Method", "METHODS", "register_method", "StudyTask", "run_task", "run
 
 #: Keys every record carries (besides method-specific ``extra``).
 RECORD_FIELDS = ("method", "scenario", "seed", "profile", "success", "status", "reason", "peak_waypoint_time",
-                 "total_compute_time", "peak_risk", "average_risk", "length", "flight_time", "n_waypoints",
-                 "inputs_hash", "version")
+                 "total_compute_time", "peak_risk", "average_risk", "length", "flight_time", "peak_risk_floored",
+                 "average_risk_floored", "n_waypoints", "inputs_hash", "version")
 
 
 @dataclass(frozen=True)
@@ -187,7 +187,8 @@ def run_task(task: StudyTask) -> dict[str, Any]:
         rec.update({"success": False, "status": "error", "reason": f"{type(e).__name__}: {e}",
                     "traceback": traceback.format_exc(limit=5), "peak_waypoint_time": time.perf_counter() - t0,
                     "total_compute_time": time.perf_counter() - t0, "peak_risk": None, "average_risk": None,
-                    "length": None, "flight_time": None, "n_waypoints": 0})
+                    "length": None, "flight_time": None, "peak_risk_floored": None,
+                    "average_risk_floored": None, "n_waypoints": 0})
     rec["wall_time"] = time.perf_counter() - t0
     rec["inputs_hash"] = task.inputs_hash()
     rec["version"] = __version__
