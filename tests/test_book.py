@@ -135,3 +135,19 @@ def test_pages_speak_to_readers(name):
     text = (BOOK / name).read_text(encoding="utf-8")
     hits = re.findall(r"(?i)\b(?:issues?|sessions?|tickets?|briefs?|todo|fixme)\b", text)
     assert not hits, f"book/{name}: {sorted(set(hits))}"
+
+
+@pytest.mark.book
+def test_displayed_values_carry_no_float_noise():
+    """What a reader sees has no binary-float tails (``-5.050000000000004``) and no ``nan``: tables round to
+    their precision and show missing values as a dash."""
+    html = Path(__file__).resolve().parents[1] / "build" / "quick" / "_build" / "html"
+    noise = re.compile(r"(?<![\w.])-?\d+\.\d*?(?:0{6,}|9{6,})\d(?![\w.])")
+    for f in toc_files():
+        text = (html / f"{f}.html").read_text()
+        body = re.sub(r"<script.*?</script>|<style.*?</style>|<pre.*?</pre>|<code.*?</code>|<img[^>]*>|"
+                      r'<div class="cell_input.*?</div>|\\\(.*?\\\)|\\\[.*?\\\]', "", text, flags=re.S)
+        visible = re.sub(r"<[^>]+>", " ", body)
+        found = noise.findall(visible)
+        assert not found, f"{f}.html shows float noise: {found[:5]}"
+        assert not re.search(r"(?<![\w-])nan(?![\w-])", visible), f"{f}.html shows nan"

@@ -215,8 +215,16 @@ def test_study_figures():
     assert ax.get_title() == "scenario 3"
     fig, ax = study.fig_6_21({"M1": np.array([1.0, 10.0]), "M4": np.array([5.0, 50.0])},
                              {"M1": np.array([1, 1]), "M4": np.array([1, 0])})
-    assert len(ax.lines) == 3 and [ln.get_label() for ln in ax.lines[:2]] == ["M1 tuned Voronoi", "M4 MILP"]
-    assert np.allclose(_xy(ax.lines[2]), [[2.0, 50.0]]) and ax.get_yscale() == "log"   # M4's failure, crossed
+    # per-scenario results as distributions: a strip of points per method (in scenario order across the strip)
+    strips = {ln.get_label(): _xy(ln) for ln in ax.lines if ln.get_label() in ("M1 tuned Voronoi", "M4 MILP")}
+    assert np.allclose(strips["M1 tuned Voronoi"], [[0.75, 1.0], [1.25, 10.0]])
+    assert np.allclose(strips["M4 MILP"], [[1.75, 5.0], [2.25, 50.0]])
+    crossed = [_xy(ln) for ln in ax.lines if ln.get_marker() == "x"]
+    assert len(crossed) == 1 and np.allclose(crossed[0], [[2.25, 50.0]]) and ax.get_yscale() == "log"
+    # the boxes span the successful runs only: M1's two, M4's one (its median line at 5)
+    medians = [_xy(ln)[:, 1] for ln in ax.lines if ln.get_color() == "k" and ln.get_marker() in ("None", "", None)]
+    assert sorted(float(m[0]) for m in medians) == [5.0, 5.5]
+    assert [t.get_text() for t in ax.get_xticklabels()] == ["M1\ntuned Voronoi", "M4\nMILP"]
     # ours out of 10, the printed counts out of 100: both in percent, the thesis' bars drawn
     fig, ax = study.table_6_2(["M1", "M2"], [9, 7], [10, 10], [100, 98], [100, 100])
     assert [p.get_height() for p in ax.patches] == pytest.approx([90.0, 70.0, 100.0, 98.0])

@@ -287,3 +287,7 @@ def test_failures_say_how_a_failed_run_ended():
     assert a["receding_m_s"] == pytest.approx(1000.0 * 40.0 / 100.0) and (a["end_x_km"], a["end_y_km"]) == (290.0, gy)
     assert b["ending"] == "inside the area" and b["left_area_time"] is None
     assert (b["closest_km"], b["closest_time"], b["final_distance_km"]) == pytest.approx((10.0, 10.0, 20.0))
+    # a method flown at constant speed: the time of a waypoint is in proportion to the length flown before it
+    (c,) = failures([{"method": "M5", "scenario": 4, "success": False, "status": "loop", "flight_time": 70.0,
+                      "path": [[gx, gy - 70.0], [gx, gy - 40.0], [gx + 40.0, gy - 40.0]]}], "M5", 10)
+    assert c["closest_km"] == pytest.approx(40.0) and c["closest_time"] == pytest.approx(30.0)

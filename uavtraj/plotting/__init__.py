@@ -9,9 +9,9 @@ The scenario maps are in :mod:`uavtraj.plotting.maps`, a plan on longitude/latit
 """
 
 from . import ch3, ch4, ch5, ch6, ch7, geo, maps, study
-from ._common import draw_boxes, draw_mission, draw_threats, fig_ax, placeholder
+from ._common import draw_boxes, draw_mission, draw_threats, fig_ax, label_contours, placeholder, tidy_legends
 from .geo import geo_plan_map
 from .maps import exposure_map, grid, risk_map
 
 __all__ = ["ch3", "ch4", "ch5", "ch6", "ch7", "geo", "maps", "study", "draw_boxes", "draw_mission", "draw_threats",
-           "exposure_map", "fig_ax", "geo_plan_map", "grid", "placeholder", "risk_map"]
+           "exposure_map", "fig_ax", "geo_plan_map", "grid", "label_contours", "placeholder", "risk_map", "tidy_legends"]

@@ -15,7 +15,83 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["fig_ax", "draw_threats", "draw_boxes", "draw_mission", "placeholder"]
+__all__ = ["fig_ax", "draw_threats", "draw_boxes", "draw_mission", "placeholder", "tidy_legends", "label_contours"]
+
+
+def _renderer(fig: Any) -> Any:
+    """The figure laid out once (Agg), for measuring where its artists landed."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    canvas = fig.canvas if hasattr(fig.canvas, "get_renderer") else FigureCanvasAgg(fig)
+    canvas.draw()
+    return canvas.get_renderer()
+
+
+def label_contours(ax: Any, cs: Any, *, fmt: str = "%.1f", fontsize: float = 8) -> list[Any]:
+    """Label the contours ``cs`` of ``ax`` with labels that do not overlap one another.
+
+    Matplotlib's own placement is laid out first; walking its labels in order, one that
+    would overlap a label already kept is dropped, and the kept ones are placed again at the
+    same points, inline.  Returns the labels drawn.
+    """
+    first = ax.clabel(cs, fontsize=fontsize, fmt=fmt, inline=False)
+    renderer = _renderer(ax.figure)
+    kept: list[tuple[Any, Any]] = []
+    for t in first:
+        box = t.get_window_extent(renderer).padded(2.0)
+        if all(not _covers(box, other, slack=0.0) for _, other in kept):
+            kept.append((t.get_position(), box))
+    for t in list(first):
+        t.remove()
+    cs.labelTexts.clear()
+    if not kept:
+        return []
+    return list(ax.clabel(cs, fontsize=fontsize, fmt=fmt, inline=True, manual=[xy for xy, _ in kept]))
+
+
+def _drawn_points(ax: Any) -> np.ndarray:
+    """Display coordinates of every vertex of the axes' visible lines and point collections."""
+    pts = [ln.get_transform().transform(np.asarray(ln.get_xydata(), dtype=float))
+           for ln in ax.lines if ln.get_visible() and np.asarray(ln.get_xydata()).size]
+    pts += [c.get_offset_transform().transform(np.asarray(c.get_offsets(), dtype=float))
+            for c in ax.collections if c.get_visible() and type(c).__name__ == "PathCollection"
+            and np.asarray(c.get_offsets()).size]
+    if not pts:
+        return np.zeros((0, 2))
+    P = np.vstack(pts)
+    return P[np.all(np.isfinite(P), axis=1)]
+
+
+def _covers(box: Any, other: Any, slack: float = 1.0) -> bool:
+    return min(box.x1, other.x1) - max(box.x0, other.x0) > slack and min(box.y1, other.y1) - max(box.y0, other.y0) > slack
+
+
+def tidy_legends(fig: Any) -> Any:
+    """Move every legend that covers drawn data or an axis label out of its axes, to their right.
+
+    The figure is laid out once (Agg) to measure where each legend landed; a legend that
+    covers a data point of its axes, or the axes' labels or title, is drawn again beside the
+    axes, the same entries, title and font.  Returns ``fig``.
+    """
+    axes = [ax for ax in fig.axes if ax.get_legend() is not None and ax.get_legend().get_visible()]
+    if not axes:
+        return fig
+    renderer = _renderer(fig)
+    for ax in axes:
+        leg = ax.get_legend()
+        box = leg.get_window_extent(renderer)
+        labels = [t for t in (ax.xaxis.label, ax.yaxis.label, ax.title) if t.get_visible() and t.get_text()]
+        P = _drawn_points(ax)
+        inner = box.padded(-1.0)
+        hit = bool(np.any((P[:, 0] > inner.x0) & (P[:, 0] < inner.x1) & (P[:, 1] > inner.y0) & (P[:, 1] < inner.y1)))
+        if not hit and not any(_covers(box, t.get_window_extent(renderer)) for t in labels):
+            continue
+        title = leg.get_title().get_text() or None
+        size = leg.get_texts()[0].get_fontsize() if leg.get_texts() else 8
+        ax.legend(handles=list(leg.legend_handles), labels=[t.get_text() for t in leg.get_texts()], title=title,
+                  fontsize=size, title_fontsize=size, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0,
+                  ncol=1)
+    return fig
 
 
 def fig_ax(ax: Any = None, *, figsize: tuple[float, float] = (6.0, 5.0), projection: str | None = None):
@@ -93,9 +169,9 @@ def draw_threats(ax: Any, threats: Any, ranges: Any = None, *, t: float | None =
         if marker is not None and not three_d:
             ax.plot([x], [y], marker=marker, color=st["color"], ms=4, ls="none")
         if labels:
-            ax.annotate(str(i + 1), (x, y), fontsize=7, xytext=(3, 3), textcoords="offset points")
+            ax.annotate(str(i + 1), (x, y), fontsize=8, xytext=(3, 3), textcoords="offset points")
         if popup:
-            ax.annotate(f"pop-up {t0:.0f} s", (x, y), fontsize=6, xytext=(3, -8), textcoords="offset points",
+            ax.annotate(f"pop-up {t0:.0f} s", (x, y), fontsize=8, xytext=(3, -8), textcoords="offset points",
                         color=st["color"])
     return out
 

@@ -43,7 +43,7 @@ def _single(closed: Any, shooting: Any, ax: Any, title: str):
     ax.set_xlabel("x [km]")
     ax.set_ylabel("y [km]")
     ax.set_title(title, fontsize=9)
-    ax.legend(fontsize=7, loc="best")
+    ax.legend(fontsize=8, loc="best")
     return fig, ax
 
 
@@ -172,7 +172,7 @@ def _costs(x: Any, J_opt: Any, J_comp: Any, J_line: Any, printed: Mapping[str, A
     ax.set_xlabel(f"{param} [km]")
     ax.set_ylabel("cost (thesis normalisation)")
     ax.set_title(title, fontsize=9)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=8)
     return fig, ax
 
 
@@ -299,7 +299,7 @@ def mesh_refinement(n: Any, J: Any, J_ref: float, path_difference: Any, law_resi
     ax.set_xticks(n, [str(int(v)) for v in n])
     ax.minorticks_off()
     ax.set_xlabel("segments n")
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=8)
     return fig, ax
 
 
@@ -322,7 +322,7 @@ def forward_deviation(deviations: Mapping[int, Any], ax: Any = None, *, min_n: i
     ax.set_xlabel("fraction of the path length")
     ax.set_ylabel("distance to the direct path [km]")
     ax.set_ylim(1e-8, 50)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=8)
     return fig, ax
 
 
@@ -369,7 +369,7 @@ def detour(sweeps: Mapping[str, tuple[Any, Any, Any, Any]], between_q65: tuple[A
     ax.set_xlabel("length bound L [km]")
     ax.set_ylabel("optimal cost (thesis normalisation)")
     ax.set_title("filled: bound active; open: bound inactive (a minimiser)", fontsize=8)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=8)
     return fig, ax
 
 
@@ -411,7 +411,7 @@ def multistart_paths(classes: Sequence[str], paths: Sequence[Any], costs: Sequen
     ax.set_xlabel("x [km]")
     ax.set_ylabel("y [km]")
     ax.set_title(f"q1 = {q1:g}", fontsize=9)
-    ax.legend(fontsize=7, loc="lower left")
+    ax.legend(fontsize=8, loc="lower left")
     return fig, ax
 
 
@@ -435,5 +435,5 @@ def terrain_following(problem: Any, direct: Any, shooting: Any, ax: Any = None):
     ax.set_xlabel("x [km]")
     ax.set_ylabel("y [km]")
     ax.set_zlabel("h [km]")
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=8)
     return fig, ax

@@ -49,7 +49,7 @@ def _path_figure(path: Any, boxes: Any, centres: Any, ranges: Any, goal: Any, ax
     ax.set_xlabel("x [km]")
     ax.set_ylabel("y [km]")
     ax.set_title(title, fontsize=9)
-    ax.legend(fontsize=7, loc="upper left")
+    ax.legend(fontsize=8, loc="upper left")
     return fig, ax
 
 
@@ -151,7 +151,7 @@ def _rhc_map(positions: Any, active: Any, centres: Any, ranges: Any, goal: Any, 
     ax.set_xlabel("x [km]")
     ax.set_ylabel("y [km]")
     ax.set_title(title, fontsize=9)
-    ax.legend(fontsize=7, loc="lower right")
+    ax.legend(fontsize=8, loc="lower right")
     return fig, ax
 
 
@@ -252,7 +252,7 @@ def fig_4_9_basin(positions: Any, active: Any, *, centres: Any, ranges: Any, goa
     if len(P):
         ax.plot(P[:, 0], P[:, 1], "X", color="black", ms=8, ls="none",
                 label=f"pass, phi = {float(basin.level):.1f} km")
-    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     return fig, ax
 
 
@@ -352,7 +352,7 @@ def fig_4_13(positions: Any, solve_time: Any, *, dt: float, centres: Any, ranges
     ax.set_xlabel("x [km]")
     ax.set_ylabel("y [km]")
     ax.set_title(f"slowest step: {st[k]:.3f} s", fontsize=9)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=8)
     return fig, ax
 
 
@@ -380,7 +380,7 @@ def fig_4_14(step_t: Any, solve_time: Any, rescue: Any, *, step_dt: float, ax: A
         ax.plot(t[resc], np.maximum(st[resc], 1e-4), "x", color="tab:red", ms=4, label="rescue")
     ax.set_xlabel("simulated time [s]")
     ax.set_ylabel("solve time [s]")
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=8)
     return fig, ax
 
 
@@ -412,7 +412,7 @@ def fig_4_16(t: Any, turn_rates: Any, ax: Any = None):
         ax.plot(np.asarray(t), np.degrees(tr[k]), lw=0.6, color=_COLORS[k % 5], label=f"UAV{k + 1}")
     ax.set_xlabel("time [s]")
     ax.set_ylabel("turn rate [deg/s]")
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=8)
     return fig, ax
 
 
@@ -438,7 +438,7 @@ def fig_4_distances(t: Any, pair_distance: Any, *, d_col: float, ax: Any = None)
     ax.set_yscale("log")
     ax.set_xlabel("time [s]")
     ax.set_ylabel("distance [km]")
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=8)
     return fig, ax
 
 
@@ -457,7 +457,7 @@ def fig_4_18(peak_time: Any, total_time: Any, *, time_limit: float, ax: Any = No
     k = np.arange(1, pk.size + 1)
     axes[0].bar(k, pk, color="tab:blue")
     axes[0].axhline(float(time_limit), color="tab:red", ls=":", lw=0.8, label="thesis' real-time limit")
-    axes[0].legend(fontsize=7)
+    axes[0].legend(fontsize=8)
     axes[0].set_ylabel("peak step time [s]")
     axes[1].bar(k, np.asarray(total_time), color="tab:orange")
     axes[1].set_ylabel("total computation [s]")

@@ -17,7 +17,7 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from ._common import draw_threats, fig_ax
+from ._common import draw_threats, fig_ax, label_contours
 
 __all__ = ["fig_5_1", "fig_5_2", "fig_5_3", "fig_5_6", "fig_5_7", "fig_5_8", "fig_5_9", "fig_5_10", "fig_5_11",
            "fig_5_12", "fig_5_13", "fig_5_14", "fig_5_15", "fig_5_20", "fig_5_21", "fig_5_22", "fig_5_23", "fig_5_24",
@@ -66,7 +66,7 @@ def fig_5_2(ground: Any, height: Any, P: Any, ax: Any = None):
     fig, ax = fig_ax(ax, figsize=(6.5, 3.6))
     cs = ax.contour(np.asarray(ground), np.asarray(height), np.asarray(P),
                     levels=[0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9], cmap="viridis")
-    ax.clabel(cs, fontsize=7, fmt="%.1f")
+    label_contours(ax, cs, fmt="%.1f")
     ax.set_xlabel("ground range from the radar [km]")
     ax.set_ylabel("height above the radar [km]")
     return fig, ax
@@ -286,7 +286,7 @@ def _snapshot_plot(paths: Mapping[str, Any], centres: Any, ranges: Any, targets:
     ax.plot(tg[1:, 0], tg[1:, 1], "D", color="tab:purple", ms=5)
     ax.plot(tg[0, 0], tg[0, 1], "ks", ms=5)
     ax.set_title(f"t = {int(minute)} min", fontsize=9)
-    ax.legend(loc="lower right", fontsize=7)
+    ax.legend(loc="lower right", fontsize=8)
     return fig, ax
 
 

@@ -43,7 +43,7 @@ def _targets(ax: Any, xy: Any, names: Sequence[str], status: Sequence[str], pres
     for k, (p, s) in enumerate(zip(np.asarray(xy), status)):
         ax.plot(*p, "s" if present[k] else "D", mfc="none" if not present[k] else STATUS_COLOURS.get(s, "k"),
                 mec=STATUS_COLOURS.get(s, "k"), ms=7, mew=1.5)
-        ax.annotate(names[k], p, fontsize=7, xytext=(4, 4), textcoords="offset points")
+        ax.annotate(names[k], p, fontsize=8, xytext=(4, 4), textcoords="offset points")
 
 
 def mission_map(positions: Any, names: Sequence[str], classes: Sequence[str], *, area: Any,
@@ -82,7 +82,7 @@ def mission_map(positions: Any, names: Sequence[str], classes: Sequence[str], *,
         if ok.size:
             ax.plot(*P[ok[0], i], "o", color=col, ms=5)
     _targets(ax, *targets)
-    ax.legend(fontsize=7, loc="lower right")
+    ax.legend(fontsize=8, loc="lower right")
     ax.set_title("cooperative mission: trajectories")
     return fig, ax
 
@@ -117,8 +117,10 @@ def map_snapshots(times: Any, maps: Any, positions: Any, *, area: Any, which: st
     if ax is None:
         from matplotlib.figure import Figure
 
-        fig = Figure(figsize=(3.0 * K, 3.3), layout="constrained")
-        axes = [fig.add_subplot(1, K, k + 1) for k in range(K)]
+        cols = min(K, 3)                       # rows of at most three: the figure fits the text column
+        rows = -(-K // cols)
+        fig = Figure(figsize=(2.4 * cols + 0.9, 2.5 * rows), layout="constrained")
+        axes = [fig.add_subplot(rows, cols, k + 1) for k in range(K)]
     else:
         axes = list(np.atleast_1d(ax))
         fig = axes[0].figure
@@ -206,7 +208,7 @@ def compute_time_plot(times: Any, step_time: Any, milp_time: Any, rescue: Any, n
             ax.plot(t[r], y, "x", color=col, ms=5)
     ax.set_xlabel("t [s]")
     ax.set_ylabel("wall-clock time [s]")
-    ax.legend(fontsize=7, ncol=3, title="x: rescue plan used", title_fontsize=7)
+    ax.legend(fontsize=8, ncol=3, title="x: rescue plan used", title_fontsize=8)
     return fig, ax
 
 
@@ -233,7 +235,7 @@ def task_timeline(histories: Sequence[Sequence[tuple[float, str]]], names: Seque
     ax.set_xlabel("t [s]")
     from matplotlib.patches import Patch
 
-    ax.legend(handles=[Patch(color=c, label=s) for s, c in STATUS_COLOURS.items()], fontsize=7, ncol=5,
+    ax.legend(handles=[Patch(color=c, label=s) for s, c in STATUS_COLOURS.items()], fontsize=8, ncol=5,
               loc="upper center", bbox_to_anchor=(0.5, -0.35 if len(names) < 5 else -0.2))
     ax.invert_yaxis()
     return fig, ax

@@ -9,7 +9,7 @@ import numpy as np
 from ..exposure import radar_cost
 from ..risk import DEFAULT_MODEL, RiskModel, overall_risk
 from ..scenario import Area, Scenario
-from ._common import draw_mission, draw_threats, fig_ax
+from ._common import draw_mission, draw_threats, fig_ax, label_contours
 
 __all__ = ["risk_map", "exposure_map", "grid"]
 
@@ -63,7 +63,7 @@ def risk_map(scenario: Scenario, ax: Any = None, *, t: float = 0.0, altitude: fl
     mesh = ax.pcolormesh(X, Y, P, shading="auto", cmap="magma_r", vmin=0.0, vmax=1.0)
     if levels is not None and np.ptp(P) > 0:
         cs = ax.contour(X, Y, P, levels=list(levels), colors="k", linewidths=0.5)
-        ax.clabel(cs, fontsize=6, fmt="%.1f")
+        label_contours(ax, cs, fmt="%.1f")
     fig.colorbar(mesh, ax=ax, label="overall risk $p^I$ (eq. 5.2.7)")
     draw_threats(ax, scenario.threats, t=t, color="tab:blue")
     draw_mission(ax, scenario)

@@ -6,8 +6,8 @@ arguments.  Methods are named ``M1`` ... ``M5`` (and the extra runs of :data:`LA
 
 >>> import numpy as np
 >>> fig, ax = fig_6_19({"M1": np.array([0.2, 0.9])}, {"M1": np.array([1, 0])})
->>> ax.lines[0].get_xydata().tolist(), len(ax.lines)
-([[1.0, 0.2], [2.0, 0.9]], 2)
+>>> ax.lines[0].get_xydata().tolist(), ax.lines[-1].get_xydata().tolist()   # the strip, the failure crossed
+([[0.75, 0.2], [1.25, 0.9]], [[1.25, 0.9]])
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ import numpy as np
 
 from ._common import fig_ax
 
-__all__ = ["table_6_2", *[f"fig_6_{i}" for i in range(11, 23)], "COLOURS", "LABELS"]
+__all__ = ["table_6_2", *[f"fig_6_{i}" for i in range(11, 23)], "COLOURS", "LABELS", "strip_offsets"]
 
 COLOURS = {"M1": "tab:blue", "M2": "tab:orange", "M3": "tab:green", "M4": "tab:red", "M5": "tab:purple",
            "M5-0.1": "tab:pink", "M3-PA": "tab:olive", "line": "0.5"}
@@ -91,24 +91,38 @@ fig_6_16 = _path_figure(16, "M5", "bouncing (M5, threshold 0.08)")
 fig_6_17 = _path_figure(17, "M5-0.1", "bouncing, threshold relaxed to 0.1,")
 
 
+def strip_offsets(n: int, width: float = 0.5) -> np.ndarray:
+    """Horizontal offsets of ``n`` points of a strip, evenly spread over ``width``, in scenario order."""
+    return (np.arange(n) / (n - 1) - 0.5) * width if n > 1 else np.zeros(n)
+
+
 def _per_scenario(values: Mapping[str, Any], success: Mapping[str, Any], ylabel: str, log: bool, ax: Any):
     fig, ax = fig_ax(ax, figsize=(7.0, 3.8))
-    for m, y in values.items():
-        y = np.asarray(y, dtype=float)
+    names = list(values)
+    for i, m in enumerate(names):
+        y = np.asarray(values[m], dtype=float)
         ok = np.asarray(success[m]) > 0
-        x = np.arange(1, len(y) + 1)
-        ax.plot(x, y, ".-", color=COLOURS[m], lw=0.6, ms=3, label=LABELS[m])
+        x = i + 1 + strip_offsets(len(y))
+        ax.plot(x, y, ".", color=COLOURS[m], ms=4, alpha=0.8, label=LABELS[m])
+        good = y[ok & np.isfinite(y)]
+        if good.size:
+            ax.boxplot([good], positions=[i + 1], widths=0.6, showfliers=False, manage_ticks=False,
+                       medianprops={"color": "k"}, boxprops={"color": COLOURS[m]},
+                       whiskerprops={"color": COLOURS[m]}, capprops={"color": COLOURS[m]})
         if np.any(~ok):
-            ax.plot(x[~ok], y[~ok], "x", color=COLOURS[m], ms=6)
+            ax.plot(x[~ok], y[~ok], "x", color="k", ms=6, label="failed run" if i == 0 else None)
+    ax.set_xticks(np.arange(1, len(names) + 1), [LABELS[m].replace(" ", "\n", 1) for m in names], fontsize=8)
+    ax.set_xlim(0.4, len(names) + 0.6)
     if log:
         ax.set_yscale("log")
-    ax.set_xlabel("scenario")
     ax.set_ylabel(ylabel)
-    ax.legend(fontsize=7, ncol=3)
     return fig, ax
 
 
-_PER_SCENARIO_DOC = """Fig. {n}: {what}, per scenario and method{log}.
+_PER_SCENARIO_DOC = """Fig. {n}: {what}, per method: one point per scenario and a box of the successful runs{log}.
+
+    The points of a method are spread across its strip in scenario order; the box spans the
+    quartiles of the successful runs, its whiskers 1.5 interquartile ranges, the line the median.
 
     Parameters
     ----------

@@ -12,7 +12,7 @@ True
 from ._cache import cache_dir
 from ._catalogue import item_verdict
 from ._compare import decimals_of, same_to_printed
-from ._display import catalogue_rows, show, status_counts, status_report, status_rows, table
+from ._display import caption_values, catalogue_rows, show, status_counts, status_report, status_rows, table
 from ._facts import FACTS, TARGET_FACTS, facts_of, rule_status
 from ._prefetch import Computed, compute_all
 from ._registry import PROFILES, Target, current_profile, figure, get, register, run, targets
@@ -33,6 +33,7 @@ __all__ = [
     "Target",
     "Verdict",
     "cache_dir",
+    "caption_values",
     "catalogue_rows",
     "compute_all",
     "current_profile",

@@ -13,7 +13,32 @@ from ._registry import _REGISTRY, Target, _load_all, run, targets
 from ._result import STATUSES, Result
 from ._rules import NOT_YET, STATUS_RULES
 
-__all__ = ["catalogue_rows", "show", "status_counts", "status_report", "status_rows", "table"]
+__all__ = ["caption_values", "catalogue_rows", "show", "status_counts", "status_report", "status_rows", "table"]
+
+
+def caption_values(res: Result, **values: Any) -> None:
+    """Glue numbers of a result for the captions of its figures (MyST-NB ``glue``, not displayed).
+
+    Each value is glued under ``"TARGET/NAME"``; a caption writes it with the role
+    ``{glue:text}`TARGET/NAME:FORMAT```, so the number it prints is the one the result holds
+    (the book's tests check every glued value against the rows and data of its target).
+
+    Parameters
+    ----------
+    res : Result
+        The result the figure draws.
+    **values
+        ``NAME=value``: numbers (or short strings) read from ``res``; NumPy scalars and
+        0-d arrays are glued as the Python number they hold, so that the role can format them.
+    """
+    from myst_nb import glue
+
+    for name, value in values.items():
+        if isinstance(value, (np.generic, np.ndarray)):
+            if np.ndim(value) != 0:
+                raise TypeError(f"caption value {name!r} must be a scalar, got an array of shape {np.shape(value)}")
+            value = np.asarray(value).item()
+        glue(f"{res.target}/{name}", value, display=False)
 
 
 def _target_chapter(t: Target) -> int | None:

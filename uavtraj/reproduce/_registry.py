@@ -7,24 +7,17 @@ JSON form (``uavtraj reproduce ID --json``) is the public contract::
 
 Every row holds our value under the thesis' own column name (``J_comp``) and the printed
 value under the same name with ``_thesis`` appended (``J_comp_thesis``).  ``status`` says
-what kind of result it is (:data:`STATUSES`):
-
-* ``reproduced``: agrees with the printed values to their printed precision (for a
-  figure without printed numbers: redrawn from the same equations and data);
-* ``improved``: a better value of the thesis' own objective under the same constraints,
-  with a certificate (our cost is lower and a second method or optimality check holds);
-* ``erratum``: the thesis is wrong here, and a derivation verdict (named in the cause) or
-  a computed certificate shows it;
-* ``approximate``: agrees within a stated tolerance, for a stated reason (inputs the
-  thesis does not print, a qualitative claim, ...);
-* ``differs``: disagrees and we do not know why (yet); the target's book page carries an
-  investigation paragraph.
+what kind of result it is, one of :data:`STATUSES` (``reproduced``, ``improved``,
+``erratum``, ``approximate``, ``differs``, ``illustrative``, ``new``, ``input``); the rule of
+each is written once, in :data:`uavtraj.reproduce.STATUS_RULES`, and applied by
+:func:`uavtraj.reproduce.decide` to the facts of the item a target computes
+(:data:`uavtraj.reproduce.FACTS`) and the evidence of its own rows.
 
 Every status but ``reproduced`` carries ``cause``: one line saying why (computed numbers
 welcome); ``reproduced`` has an empty one.  A target sets both when it builds its result,
-``Result(..., status="improved", cause="...")``, or afterwards with
-:meth:`Result.set_status`; :func:`check_status` is the rule, applied when a result is
-built, returned by its target, written to JSON and read from the cache.
+with :meth:`Result.set_status` (``res.set_status(*rule_status(target_id, res))`` for a
+target whose status follows the rule); :func:`check_status` checks the pair when a result
+is built, returned by its target, written to JSON and read from the cache.
 
 Results are cached on disk, keyed by the target id, the profile and a fingerprint of the
 installed package's code and data, so a changed input always recomputes and an unchanged
@@ -42,6 +35,7 @@ from typing import Any, Callable
 
 from .._env import PROFILES
 from ..errors import ScenarioError, TargetError
+from ..plotting import tidy_legends
 from ._cache import _load_cached, _store
 from ._result import Result
 
@@ -151,7 +145,10 @@ def figure(result: Result, name: str, ax: Any = None, **kw: Any):
     if name not in named:
         raise TargetError(f"target {result.target!r} has no figure {name!r}; its figures: "
                           f"{', '.join(named) or 'none'}")
-    return named[name](result, ax, **kw)
+    fig, out = named[name](result, ax, **kw)
+    if ax is None:          # a figure of its own: no legend over its data or labels
+        tidy_legends(fig)
+    return fig, out
 
 
 @lru_cache(maxsize=1)

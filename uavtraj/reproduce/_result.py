@@ -170,11 +170,11 @@ class Result:
 
         ``name`` is the target id, numbered ``ID-1``, ``ID-2``, ... when the target has several.
         """
-        from ._registry import get
+        from ._registry import figure, get
 
         figs = get(self.target).figures
-        return [(f"{self.target}-{i + 1}" if len(figs) > 1 else self.target, fn(self)[0])
-                for i, (_, fn) in enumerate(figs)]
+        return [(f"{self.target}-{i + 1}" if len(figs) > 1 else self.target, figure(self, name)[0])
+                for i, (name, _) in enumerate(figs)]
 
     def figure(self, name: str, ax: Any = None, **kw: Any):
         """Draw the target's figure ``name`` (``"fig_4_9"``) from this result; see :func:`figure`."""

@@ -140,15 +140,17 @@ def _median(data: dict[str, Any], q: str, m: str) -> float:
 
 # -- table 6.2 --------------------------------------------------------------------------------
 TABLE_6_2 = {"M1": 100, "M2": 100, "M3": 100, "M4": 99, "M5": 98}
-#: Distance to the goal that counts as arrival in the study's scoring [km] (``uavtraj.study.evaluate``).
-GOAL_TOLERANCE_KM = 2.0
+#: Methods whose waypoints are one receding-horizon step apart in time.
+STEP_TIMED = ("M4",)
 
 
 def failures(records: Any, method: str, n: int) -> list[dict[str, Any]]:
     """How each failed run of ``method`` on the first ``n`` scenarios ended, from its flown path.
 
-    The waypoints of a receding-horizon run are one step apart, so waypoint ``i`` of ``K`` is
-    flown at ``flight_time * i / (K - 1)``.
+    The records keep the path, not the times: the waypoints of a receding-horizon run
+    (:data:`STEP_TIMED`) are one step apart, so waypoint ``i`` of ``K`` is flown at
+    ``flight_time * i / (K - 1)``; the other methods fly at a constant speed, so a waypoint's
+    time is ``flight_time`` times the share of the path's length flown before it.
 
     Returns
     -------
@@ -170,7 +172,11 @@ def failures(records: Any, method: str, n: int) -> list[dict[str, Any]]:
         extra = r.get("extra") or {}
         row: dict[str, Any] = {"scenario": r["scenario"], "status": r["status"], "flight_time": T}
         if len(P) >= 2:
-            t = T * np.arange(len(P)) / (len(P) - 1)
+            if method in STEP_TIMED:
+                t = T * np.arange(len(P)) / (len(P) - 1)
+            else:
+                s_ = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))])
+                t = T * s_ / s_[-1] if s_[-1] > 0 else np.zeros(len(P))
             d = np.linalg.norm(P - np.asarray(sc.vehicles[0].goal[:2]), axis=1)
             out_of = [i for i, p in enumerate(P) if not sc.area.contains(p, check_altitude=False)]
             k = (3 * len(P)) // 4
