@@ -281,3 +281,20 @@ def test_status_report_counts_and_writes_each_cause_once():
                                                                   "11", "1", "1", "11", "13"]
     assert "<select data-filter='status'" in page and "<select data-filter='chapter'" in page
     assert "getElementById('k')" in page and page.count("<details open") == 3
+
+
+# -- units of the displayed columns ----------------------------------------------------------------------------
+def test_every_numeric_column_has_a_declared_unit():
+    """Every numeric column of every target's rows has its unit declared (``""`` for counts and pure numbers),
+    and a column and its ``_thesis`` twin are shown in the same unit."""
+    from uavtraj.reproduce._units import header, unit_of
+
+    missing = set()
+    for t in reproduce.targets():
+        for row in reproduce.run(t.id, "quick").rows:
+            for k, v in row.items():
+                if isinstance(v, (int, float)) and not isinstance(v, bool) and unit_of(t.id, k) is None:
+                    missing.add(f"{t.id}:{k}")
+    assert not missing, sorted(missing)
+    assert header("table-5.2", "average_risk_thesis") == header("table-5.2", "average_risk")[:12] + "_thesis [%]"
+    assert header("fig-6.20", "average_risk") == "average_risk [fraction]" and header("fig-6.20", "scenario") == "scenario"

@@ -291,3 +291,22 @@ def test_failures_say_how_a_failed_run_ended():
     (c,) = failures([{"method": "M5", "scenario": 4, "success": False, "status": "loop", "flight_time": 70.0,
                       "path": [[gx, gy - 70.0], [gx, gy - 40.0], [gx + 40.0, gy - 40.0]]}], "M5", 10)
     assert c["closest_km"] == pytest.approx(40.0) and c["closest_time"] == pytest.approx(30.0)
+
+
+def test_drift_of_a_failed_m4_run_is_proved_or_says_why_not():
+    """The end of a failed M4 run, certified: every key is there, a certificate claims only proved facts,
+    and a run too short to read a state from says so."""
+    from uavtraj.reproduce.ch6_study import DRIFT_SETTLE, drift
+
+    # 200 s straight away from the goal at 100 m/s, one waypoint per 1 s step (the full profile's M4)
+    t = np.arange(201.0)
+    path = np.column_stack([30.0 - 0.1 * t / np.sqrt(2), 30.0 - 0.1 * t / np.sqrt(2)])
+    rec = {"method": "M4", "scenario": 4, "success": False, "status": "max_time", "flight_time": 200.0,
+           "path": path.tolist()}
+    d = drift(rec, "full")
+    assert set(d) == {"proved", "step_recedes", "optimum_recedes", "no_plan_nearer", "turned_away_by_rewards",
+                      "reversal_time", "excess", "tolerance", "tolerance_without_rewards", "claim"}
+    assert d["claim"].startswith("t = ") and len(DRIFT_SETTLE) == 2
+    if d["proved"]:
+        assert d["excess"] >= -1e-6 and d["tolerance_without_rewards"] <= d["tolerance"] + 1e-9
+    assert set(drift({**rec, "path": path[:2].tolist()}, "full")) == {"error"}

@@ -9,7 +9,10 @@
 * :func:`one_norm_basin`, :func:`basin_trap` — how far the printed 1-norm cost must rise
   before a UAV can leave a pocket among boxes (why Example 2's look-ahead is trapped);
 * :func:`closest_approach`, :func:`late_arrivals`, :func:`u_turn_time` — numbers of a
-  receding-horizon run (:mod:`uavtraj.milp.metrics`).
+  receding-horizon run (:mod:`uavtraj.milp.metrics`);
+* :func:`drift_certificate`, :func:`path_state`, :func:`known_along` — what one step of a
+  receding-horizon run can do at a state, proved with its MILP (why a UAV flies away from
+  its goal; :mod:`uavtraj.milp.drift`).
 """
 
 from typing import TYPE_CHECKING
@@ -19,6 +22,7 @@ from .._lazy import lazy_exports
 if TYPE_CHECKING:  # imported on first use (see uavtraj._lazy)
     from ._highs import SolveOutcome, SolverOptions, SparseMilp, solve
     from .basin import Basin, BasinTrap, basin_trap, one_norm_basin, one_norm_distance
+    from .drift import DriftCertificate, PlanSummary, drift_certificate, known_along, path_state
     from .examples import example_1, example_2
     from .fixed import (FixedHorizonConfig, FixedHorizonPlan, MinimumHorizon, Mission, compare_formulations,
                         minimum_horizon, plan_fixed_horizon, threat_rects)
@@ -32,11 +36,13 @@ __all__ = [
     "BasinTrap",
     "ClosestApproach",
     "Disjunction",
+    "DriftCertificate",
     "FixedHorizonConfig",
     "FixedHorizonPlan",
     "MilpBuilder",
     "MinimumHorizon",
     "Mission",
+    "PlanSummary",
     "ProblemSolution",
     "RecedingHorizonPlanner",
     "RhcConfig",
@@ -49,12 +55,15 @@ __all__ = [
     "basin_trap",
     "closest_approach",
     "compare_formulations",
+    "drift_certificate",
     "example_1",
     "example_2",
+    "known_along",
     "late_arrivals",
     "minimum_horizon",
     "one_norm_basin",
     "one_norm_distance",
+    "path_state",
     "plan_fixed_horizon",
     "plan_receding",
     "solve",

@@ -59,7 +59,8 @@ def code_fingerprint() -> str:
 
 #: Modules whose code cannot change a result: figures are drawn from cached data at display time
 #: (``uavtraj.plotting`` imports nothing of the registry; the targets import it for their figure adapters).
-_NOT_RESULT_CODE = ("uavtraj.plotting", "uavtraj.cli", "uavtraj.reproduce._catalogue", "uavtraj.reproduce._display")
+_NOT_RESULT_CODE = ("uavtraj.plotting", "uavtraj.cli", "uavtraj.reproduce._catalogue", "uavtraj.reproduce._display",
+                    "uavtraj.reproduce._units")
 #: The registry's infrastructure: hashed with its own code; of its imports only the other
 #: infrastructure modules are followed (not the package ``__init__``'s re-exports of every chapter).
 _LEAVES = ("uavtraj.reproduce._registry", "uavtraj.reproduce._result", "uavtraj.reproduce._cache")

@@ -12,6 +12,7 @@ import numpy as np
 from ._registry import _REGISTRY, Target, _load_all, run, targets
 from ._result import STATUSES, Result
 from ._rules import NOT_YET, STATUS_RULES
+from ._units import header
 
 __all__ = ["caption_values", "catalogue_rows", "show", "status_counts", "status_report", "status_rows", "table"]
 
@@ -141,17 +142,18 @@ def _cell(value: Any, spec: str | None) -> str:
 
 
 def _table_html(rows: list[dict[str, Any]], cols: list[str] | None = None,
-                fmt: dict[str, str] | None = None) -> str:
+                fmt: dict[str, str] | None = None, target: str | None = None) -> str:
     cols = _ordered_columns(rows) if cols is None else list(cols)
     fmt = fmt or {}
     import html
 
-    head = "".join(f"<th>{html.escape(str(c))}</th>" for c in cols)
+    head = "".join(f"<th>{html.escape(header(target, str(c)))}</th>" for c in cols)
     body = "".join("<tr>" + "".join(_cell(r.get(c), fmt.get(c)) for c in cols) + "</tr>" for r in rows)
     return f'<table class="uavtraj-rows"><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
 
 
-def table(rows: Iterable[dict[str, Any]], cols: Iterable[str] | None = None, fmt: dict[str, str] | None = None):
+def table(rows: Iterable[dict[str, Any]], cols: Iterable[str] | None = None, fmt: dict[str, str] | None = None,
+          target: str | None = None):
     """A table of ``rows`` (dicts) for a notebook or a book page.
 
     Parameters
@@ -162,6 +164,9 @@ def table(rows: Iterable[dict[str, Any]], cols: Iterable[str] | None = None, fmt
     fmt : dict, optional
         Per column, a format spec (``".2f"``) or a format string (``"{:.2f}"``); floats
         default to 6 significant digits.
+    target : str, optional
+        The target the rows are of: each header then carries its column's unit
+        (:mod:`uavtraj.reproduce._units`); without it, the units of the column names.
 
     Returns
     -------
@@ -170,7 +175,7 @@ def table(rows: Iterable[dict[str, Any]], cols: Iterable[str] | None = None, fmt
     """
     from IPython.display import HTML
 
-    return HTML(_table_html(list(rows), cols, fmt))
+    return HTML(_table_html(list(rows), cols, fmt, target))
 
 
 def show(target_id: str, profile: str | None = None, *, figures: bool = False, table: bool = True) -> Result:
@@ -188,7 +193,7 @@ def show(target_id: str, profile: str | None = None, *, figures: bool = False, t
              f"status: <b>{res.status}</b> (profile {res.profile})"
              + (f"<br>cause: {html.escape(res.cause)}" if res.cause else "") + "</p>"]
     if table and res.rows:
-        parts.append(_table_html(res.rows))
+        parts.append(_table_html(res.rows, target=res.target))
     if res.notes:
         parts.append("<ul>" + "".join(f"<li>{html.escape(n)}</li>" for n in res.notes) + "</ul>")
     display(HTML("\n".join(parts)))

@@ -16,7 +16,9 @@ import numpy as np
 from .._atomic import jsonable
 from .._env import workers
 from .._pool import pmap
+from ..errors import ScenarioError
 from ..milp.basin import BasinTrap, basin_trap, one_norm_basin, one_norm_distance
+from ..milp.drift import drift_certificate, known_along, path_state
 from ..milp.examples import example_1, example_2
 from ..milp.fixed import FixedHorizonConfig, compare_formulations, minimum_horizon, plan_fixed_horizon, threat_rects
 from ..milp.metrics import closest_approach, late_arrivals, u_turn_time
@@ -704,12 +706,29 @@ def _dynamic_task(task: tuple) -> dict:
     n = int(np.count_nonzero(res.active[0])) + 1
     risk = overall_risk(res.positions[0, :n], sc, altitude=z)
     st = res.solve_times
-    return {"reached": bool(res.reached[0]), "flight_time": float(res.flight_time[0]), "peak_time": float(st.max()),
-            "total_time": float(st.sum()), "avg_risk": float(np.mean(risk)), "peak_risk": float(np.max(risk)),
-            "path_length": float(res.path_length()[0]), "rescue": res.counts()["rescue"],
-            "node_limit_steps": res.counts()["node_limit"], "time_limit_steps": res.counts()["time_limit"],
-            "steps": len(res.steps),
-            "max_penetration": max(s.violation for s in res.steps)}
+    out = {"reached": bool(res.reached[0]), "flight_time": float(res.flight_time[0]), "peak_time": float(st.max()),
+           "total_time": float(st.sum()), "avg_risk": float(np.mean(risk)), "peak_risk": float(np.max(risk)),
+           "path_length": float(res.path_length()[0]), "rescue": res.counts()["rescue"],
+           "node_limit_steps": res.counts()["node_limit"], "time_limit_steps": res.counts()["time_limit"],
+           "steps": len(res.steps),
+           "max_penetration": max(s.violation for s in res.steps)}
+    out.update(_end_drift(sc, cfg, res, n) if not res.reached[0] else
+               {"drift_proved": False, "drift_no_plan_nearer": False, "drift_turned_away_by_rewards": False})
+    return out
+
+
+def _end_drift(sc: Any, cfg: RhcConfig, res: RhcResult, n: int) -> dict[str, bool]:
+    """What the step does at the end of a run that did not arrive, proved at two consecutive steps flown from
+    its last state (:func:`uavtraj.milp.drift_certificate`)."""
+    P, t = res.positions[0, :n], np.asarray(res.t[:n], dtype=float)
+    try:
+        st, tk = path_state(P, t)
+        kn = known_along(sc, cfg, P, t)
+        certs = [drift_certificate(sc, cfg, st, t=tk, known=kn, settle=k) for k in (40, 41)]
+    except ScenarioError:   # a run too short to read a state from, or one that arrives while settling
+        return {"drift_proved": False, "drift_no_plan_nearer": False, "drift_turned_away_by_rewards": False}
+    return {"drift_proved": all(c.proved for c in certs), "drift_no_plan_nearer": all(c.no_plan_nearer for c in certs),
+            "drift_turned_away_by_rewards": any(c.turned_away_by_rewards for c in certs)}
 
 
 def _ex12_task(task: tuple) -> Any:
@@ -739,6 +758,10 @@ def _dynamic_summary(a: dict[str, np.ndarray]) -> dict[str, Any]:
         "avg_risk_max_thesis": 0.16,
         "flight_time_median": float(np.median(a["flight_time"][ok])) if ok.any() else None,
         "max_penetration_km": float(a["max_penetration"].max()),
+        # the runs that did not arrive whose end the drift certificate proves, and those among them whose step
+        # turns back once its stopping rule is measured without the rewards' constant of eq. 4.12.37
+        "failures_proved": int(np.sum(a["drift_proved"] & ~ok)),
+        "failures_turned_away_by_rewards": int(np.sum(a["drift_proved"] & a["drift_turned_away_by_rewards"] & ~ok)),
     }
 
 

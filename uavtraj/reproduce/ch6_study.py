@@ -142,6 +142,61 @@ def _median(data: dict[str, Any], q: str, m: str) -> float:
 TABLE_6_2 = {"M1": 100, "M2": 100, "M3": 100, "M4": 99, "M5": 98}
 #: Methods whose waypoints are one receding-horizon step apart in time.
 STEP_TIMED = ("M4",)
+#: Receding-horizon steps a drift certificate flies from a failed M4 run's last state before it
+#: proves what the step does (two, one step apart: both phases of a cycle of two steps).
+DRIFT_SETTLE = (40, 41)
+
+
+def _m4_config(profile: str):
+    """The receding-horizon configuration of the study's M4 (``uavtraj.study.methods``) in ``profile``."""
+    from ..milp.rhc import RhcConfig
+    from ..study import METHODS
+    from ..study import methods  # noqa: F401  (registers the planners)
+
+    c = METHODS["M4"].config
+    return RhcConfig.table_4_2(dt=2.0 if profile == "quick" else 1.0, node_limit=c["node_limit"], method=c["method"],
+                               max_time=c["max_time"], stall_time=c["stall_time"])
+
+
+def drift(record: dict[str, Any], profile: str) -> dict[str, Any]:
+    """What the receding-horizon step does at the end of a failed M4 run, proved (:func:`uavtraj.milp.drift_certificate`).
+
+    From the run's last state the planner flies :data:`DRIFT_SETTLE` steps and each step is then
+    proved: whether it moves away from the goal, whether any plan of it could end nearer, the
+    proven optimum, and the excess over the optimum that the step's stopping rule accepted with
+    and without the constant of the rewards of eq. 4.12.37.
+
+    Returns
+    -------
+    dict
+        ``proved`` (both proofs of every certificate ended optimal or infeasible), ``step_recedes``,
+        ``optimum_recedes``, ``no_plan_nearer`` (each: at every certificate), ``turned_away_by_rewards``
+        (at some certificate), ``reversal_time`` [s], ``excess`` and ``tolerance``,
+        ``tolerance_without_rewards`` (the largest over the certificates, cost units), ``claim``
+        (the first certificate in words); or ``{"error": message}`` when no certificate can be made.
+    """
+    from ..errors import ScenarioError
+    from ..milp import drift_certificate, known_along, path_state
+
+    sc = random_scenario("comparison", scenario_seed(0, record["scenario"]))
+    P = np.asarray(record.get("path") or np.zeros((0, 2)), dtype=float).reshape(-1, 2)
+    if len(P) < 3:
+        return {"error": "the run has fewer than 3 waypoints"}
+    cfg = _m4_config(profile)
+    t = float(record["flight_time"]) * np.arange(len(P)) / (len(P) - 1)
+    try:
+        st, tk = path_state(P, t)
+        kn = known_along(sc, cfg, P, t)
+        certs = [drift_certificate(sc, cfg, st, t=tk, known=kn, settle=n) for n in DRIFT_SETTLE]
+    except ScenarioError as e:
+        return {"error": str(e)}
+    return {"proved": all(c.proved for c in certs), "step_recedes": all(c.step_recedes for c in certs),
+            "optimum_recedes": all(c.optimum_recedes for c in certs),
+            "no_plan_nearer": all(c.no_plan_nearer for c in certs),
+            "turned_away_by_rewards": any(c.turned_away_by_rewards for c in certs),
+            "reversal_time": max(c.reversal_time for c in certs), "excess": max(c.step_excess for c in certs),
+            "tolerance": max(c.tolerance for c in certs),
+            "tolerance_without_rewards": max(c.tolerance_without_rewards for c in certs), "claim": certs[0].claim()}
 
 
 def failures(records: Any, method: str, n: int) -> list[dict[str, Any]]:
@@ -206,6 +261,10 @@ def table_6_2(profile: str) -> Result:
                         "success_pct_thesis": float(TABLE_6_2[m])})
         rows.append(row)
     data["failures"] = {m: failures(study_records(profile), m, n) for m in THESIS_METHODS if m in _present(data)}
+    by_scenario = {r["scenario"]: r for r in study_records(profile) if r["method"] == "M4"}
+    for f in data["failures"].get("M4", []):
+        if f["ending"] == "left the area" or f["status"] == "max_time":
+            f["drift"] = drift(by_scenario[f["scenario"]], profile)
     notes = _missing_note(data)
     if n != 100:
         notes.append(f"Quick profile: {n} scenarios; the thesis counts successes out of 100 "
