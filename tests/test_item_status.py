@@ -40,7 +40,8 @@ QUICK_ITEM_STATUS = {
     **{f"fig-5.{i}": "illustrative" for i in range(21, 31)},
     "table-5.1": "input", "table-5.2": "differs",
     **{f"fig-6.{i}": "illustrative" for i in (*range(1, 19), 21)},
-    "fig-6.19": "differs", "fig-6.20": "approximate", "fig-6.22": "approximate",
+    # fig. 6.20: scored with the plain risk, M5 is not the safest (its floored risk is 0 by construction)
+    "fig-6.19": "differs", "fig-6.20": "differs", "fig-6.22": "approximate",
     "table-6.1": "differs", "table-6.2": "differs",
     "fig-7.1": "illustrative", "fig-7.2": "illustrative",
 }

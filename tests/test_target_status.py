@@ -30,7 +30,7 @@ QUICK_STATUS = {
     "fig-6.4": "illustrative", "fig-6.5": "illustrative", "fig-6.6": "illustrative", "fig-6.7": "illustrative",
     "fig-6.9": "illustrative", "fig-6.11": "illustrative", "fig-6.12": "illustrative", "fig-6.13": "illustrative",
     "fig-6.14": "illustrative", "fig-6.15": "illustrative", "fig-6.16": "illustrative", "fig-6.17": "illustrative",
-    "fig-6.18": "illustrative", "fig-6.19": "differs", "fig-6.20": "approximate", "fig-6.21": "illustrative",
+    "fig-6.18": "illustrative", "fig-6.19": "differs", "fig-6.20": "differs", "fig-6.21": "illustrative",
     "fig-6.22": "approximate", "ch7-mission": "new", "ch7-robustness": "new", "lclr-demo": "new",
 }
 

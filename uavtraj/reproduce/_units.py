@@ -33,7 +33,8 @@ UNITS: dict[str, str] = {
     "peak_step_time": _S, "step_time_max": _S, "step_time_p50": _S, "step_time_p95": _S, "total_time_max": _S,
     "total_time_median": _S, "wall_time": _S, "steps": "", "optimal_steps": "", "node_limit_steps": "",
     "rescue_steps": "", "time_limit_steps": "", "steps_over_limit": "", "avg_risk_max": _P, "avg_risk_median": _P,
-    "success": "", "scenarios": "", "success_rate": _P, "success_pct": "%",
+    "success": "", "scenarios": "", "success_rate": _P, "success_pct": "%", "failures_proved": "",
+    "failures_turned_away_by_rewards": "",
     # chapter 5
     "alpha": "", "distance": _KM, "distance_flown": _KM, "straight_line": _KM, "time_per_waypoint": _S,
     "waypoints": "", "leg": "", "order": "", "target": "", "average_risk": _P, "peak_risk": _P, "risk": _P,
