@@ -72,7 +72,7 @@ def _check(name: str, fig) -> list[str]:
 
     fig.set_dpi(100)
     canvas = FigureCanvasAgg(fig)
-    canvas.draw()                                     # lays the figure out as the book renders it
+    fig.draw_without_rendering()                      # lays the figure out as the book renders it
     renderer = canvas.get_renderer()
     scale = min(1.0, COLUMN_IN / fig.get_figwidth())
     for t in _texts(fig):

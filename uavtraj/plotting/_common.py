@@ -19,11 +19,11 @@ __all__ = ["fig_ax", "draw_threats", "draw_boxes", "draw_mission", "placeholder"
 
 
 def _renderer(fig: Any) -> Any:
-    """The figure laid out once (Agg), for measuring where its artists landed."""
+    """The figure laid out once without rasterising it (Agg's text metrics), for measuring where its artists landed."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     canvas = fig.canvas if hasattr(fig.canvas, "get_renderer") else FigureCanvasAgg(fig)
-    canvas.draw()
+    fig.draw_without_rendering()
     return canvas.get_renderer()
 
 
