@@ -305,7 +305,14 @@ def test_drift_of_a_failed_m4_run_is_proved_or_says_why_not():
            "path": path.tolist()}
     d = drift(rec, "full")
     assert set(d) == {"proved", "step_recedes", "optimum_recedes", "no_plan_nearer", "turned_away_by_rewards",
-                      "reversal_time", "excess", "tolerance", "tolerance_without_rewards", "claim"}
+                      "reversal_time", "excess", "tolerance", "tolerance_without_rewards", "at_time", "where", "claim"}
+    assert d["where"] == "at the end" and d["at_time"] == pytest.approx(200.0)     # the path stays in the area
+    # a run that leaves the area is certified where it leaves it: the first waypoint outside (x < 0 at 212 s)
+    t2 = np.arange(301.0)
+    away = np.column_stack([15.0 - 0.1 * t2 / np.sqrt(2), 15.0 - 0.1 * t2 / np.sqrt(2)])
+    d2 = drift({**rec, "flight_time": 300.0, "path": away.tolist()}, "full")
+    first_out = int(np.argmax(away[:, 0] < 0.0))
+    assert d2["where"] == "leaving the area" and d2["at_time"] == pytest.approx(t2[first_out])
     assert d["claim"].startswith("t = ") and len(DRIFT_SETTLE) == 2
     if d["proved"]:
         assert d["excess"] >= -1e-6 and d["tolerance_without_rewards"] <= d["tolerance"] + 1e-9

@@ -159,12 +159,13 @@ def _m4_config(profile: str):
 
 
 def drift(record: dict[str, Any], profile: str) -> dict[str, Any]:
-    """What the receding-horizon step does at the end of a failed M4 run, proved (:func:`uavtraj.milp.drift_certificate`).
+    """What the receding-horizon step does where a failed M4 run goes wrong, proved (:func:`uavtraj.milp.drift_certificate`).
 
-    From the run's last state the planner flies :data:`DRIFT_SETTLE` steps and each step is then
-    proved: whether it moves away from the goal, whether any plan of it could end nearer, the
-    proven optimum, and the excess over the optimum that the step's stopping rule accepted with
-    and without the constant of the rewards of eq. 4.12.37.
+    The state is the run's first waypoint outside the operating area when it leaves it (the
+    flight as it leaves), else its last.  From it the planner flies :data:`DRIFT_SETTLE` steps and
+    each step is then proved: whether it moves away from the goal, whether any plan of it could
+    end nearer, the proven optimum, and the excess over the optimum that the step's stopping
+    rule accepted with and without the constant of the rewards of eq. 4.12.37.
 
     Returns
     -------
@@ -172,8 +173,10 @@ def drift(record: dict[str, Any], profile: str) -> dict[str, Any]:
         ``proved`` (both proofs of every certificate ended optimal or infeasible), ``step_recedes``,
         ``optimum_recedes``, ``no_plan_nearer`` (each: at every certificate), ``turned_away_by_rewards``
         (at some certificate), ``reversal_time`` [s], ``excess`` and ``tolerance``,
-        ``tolerance_without_rewards`` (the largest over the certificates, cost units), ``claim``
-        (the first certificate in words); or ``{"error": message}`` when no certificate can be made.
+        ``tolerance_without_rewards`` (the largest over the certificates, cost units), ``at_time``
+        [s] and ``where`` (``"leaving the area"`` or ``"at the end"``: the state the steps were flown
+        from), ``claim`` (the first certificate in words); or ``{"error": message}`` when no
+        certificate can be made.
     """
     from ..errors import ScenarioError
     from ..milp import drift_certificate, known_along, path_state
@@ -184,9 +187,11 @@ def drift(record: dict[str, Any], profile: str) -> dict[str, Any]:
         return {"error": "the run has fewer than 3 waypoints"}
     cfg = _m4_config(profile)
     t = float(record["flight_time"]) * np.arange(len(P)) / (len(P) - 1)
+    out_of = [i for i, p in enumerate(P) if i > 0 and not sc.area.contains(p, check_altitude=False)]
+    k = out_of[0] if out_of else len(P) - 1
     try:
-        st, tk = path_state(P, t)
-        kn = known_along(sc, cfg, P, t)
+        st, tk = path_state(P, t, index=k)
+        kn = known_along(sc, cfg, P[: k + 1], t[: k + 1])
         certs = [drift_certificate(sc, cfg, st, t=tk, known=kn, settle=n) for n in DRIFT_SETTLE]
     except ScenarioError as e:
         return {"error": str(e)}
@@ -196,7 +201,8 @@ def drift(record: dict[str, Any], profile: str) -> dict[str, Any]:
             "turned_away_by_rewards": any(c.turned_away_by_rewards for c in certs),
             "reversal_time": max(c.reversal_time for c in certs), "excess": max(c.step_excess for c in certs),
             "tolerance": max(c.tolerance for c in certs),
-            "tolerance_without_rewards": max(c.tolerance_without_rewards for c in certs), "claim": certs[0].claim()}
+            "tolerance_without_rewards": max(c.tolerance_without_rewards for c in certs), "at_time": float(tk),
+            "where": "leaving the area" if out_of else "at the end", "claim": certs[0].claim()}
 
 
 def failures(records: Any, method: str, n: int) -> list[dict[str, Any]]:
