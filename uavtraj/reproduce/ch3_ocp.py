@@ -747,7 +747,7 @@ def _single(target: str, title: str, r0: float, rf: float, theta_f: float, profi
     notes = ["The thesis prints the figure only. Closed form (3.6.76, 3.6.81 with C1 from 3.6.75), an independent "
              "closed form by the conformal map w = z^-3 (the extremals are straight lines in the w-plane, "
              "J = |w_B - w_A| / 3), and indirect shooting on the initial heading with the heading law (3.5.59) "
-             "integrated by CVODES agree to the errors shown (issue target 1e-6)."] + extra
+             "integrated by CVODES agree to the errors shown (tolerance 1e-6)."] + extra
     if not (r_err < 1e-6 and row["cost_error"] < 1e-6):
         notes.append("Shooting and closed form disagree beyond 1e-6.")
     res = Result(target, title, [row], notes=notes, data=data)
